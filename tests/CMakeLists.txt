@@ -106,3 +106,9 @@ add_subdirectory(optim)
 add_subdirectory(out_of_tree)  # out-of-tree plugin kit: install, build examples/pid_heading_plugin, run
 add_subdirectory(formation)  # formation station keeping, pairwise/dissimilar interaction: tests/formation
 add_subdirectory(manoeuvres)  # standard manoeuvres and the IMO check: tests/manoeuvres/
+# Golden regression (tests/golden/): every scenario's decimated trajectory and final state,
+# the manoeuvre metrics of every hull and the 49 reproduce values, frozen. A deliberate change
+# rewrites tests/golden/data/golden.json with `golden.py --update` in the same commit.
+add_test(NAME golden_regression
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/golden/golden.py --helmsman $<TARGET_FILE:helmsman> --jobs 2)
+set_tests_properties(golden_regression PROPERTIES LABELS "golden;validation" TIMEOUT 1200 RUN_SERIAL TRUE)

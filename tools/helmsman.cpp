@@ -124,9 +124,16 @@ std::string SummaryJson(const Scenario& s, const PluginHost& host, const RunResu
       j << (a ? ", " : "") << "\"" << JsonEscape(v.actuators[a].type) << "\"";
     j << "],\n";
     j << "     \"final\": {\"x_L\": " << Num(k.x) << ", \"y_L\": " << Num(k.y) << ", \"psi_deg\": "
-      << Num(k.psi * kRadToDeg) << ", \"u\": " << Num(k.u) << ", \"v\": " << Num(k.v) << ", \"r\": " << Num(k.r)
-      << ", \"rudder_deg\": " << Num(d.signals[i].rudder_rad * kRadToDeg) << "}}"
-      << (i + 1 < s.vessels().size() ? "," : "") << "\n";
+      << Num(k.psi * kRadToDeg) << ", \"u\": " << Num(k.u) << ", \"v\": " << Num(k.v) << ", \"r\": " << Num(k.r);
+    // The hull's own recorded values (e.g. rudder_deg of the thesis hulls), then the commands.
+    const auto hull_cols = v.hull->RecordColumns().names;
+    std::vector<double> hull_vals(hull_cols.size(), 0.0);
+    if (!hull_cols.empty()) v.hull->Record(r.final_state.data() + v.hull_states.offset, d.signals[i], hull_vals.data());
+    for (std::size_t c = 0; c < hull_cols.size(); ++c) j << ", \"" << JsonEscape(hull_cols[c]) << "\": " << Num(hull_vals[c]);
+    j << ", \"commands\": {";
+    for (std::size_t c = 0; c < v.layout.commands.size(); ++c)
+      j << (c ? ", " : "") << "\"" << JsonEscape(v.layout.commands[c].name) << "\": " << Num(d.cmd[i][c]);
+    j << "}}}" << (i + 1 < s.vessels().size() ? "," : "") << "\n";
   }
   j << "  ],\n";
   j << "  \"final_state\": {";

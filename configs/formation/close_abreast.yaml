@@ -59,3 +59,5 @@ guidance:
     period_T: 0.04
     sensor: range_bearing
     station: {along_L: 0.0, across_L: -0.3}
+monitors:
+  - type: collision_warning      # |ADY| < 25 ft and |ADX| < 1 L (thesis seed 6778, 7037)

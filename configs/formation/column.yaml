@@ -94,3 +94,5 @@ events:
     value: -10.0
     from_T: 25.0
     to_T: 26.5
+monitors:
+  - type: collision_warning      # |ADY| < 25 ft and |ADX| < 1 L (thesis seed 6778, 7037)

@@ -57,3 +57,5 @@ guidance:
     SPD01: 1.0
     SPD02: 1.50
     evaluate: per_stage        # algebraic in the derivatives
+monitors:
+  - type: collision_warning      # |ADY| < 25 ft and |ADX| < 1 L (thesis seed 6778, 7037)

@@ -64,3 +64,5 @@ events:
     value: 5.0
     from_T: 4.0
     to_T: 5.000000001        # command_pulse is from_T <= T < to_T; FEB tests T.LE.5.0
+monitors:
+  - type: collision_warning      # |ADY| < 25 ft and |ADX| < 1 L (thesis seed 6778, 7037)

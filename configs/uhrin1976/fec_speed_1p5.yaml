@@ -12,7 +12,7 @@
 scenario: fec_speed_1p5
 description: "FEC: 1-D speed switching, SPD02 1.5 -> SPD01 1.0, B from 1.1 L astern, T 0-10"
 time: {integrator: rk_gill, dt_T: 0.04, t_end_T: 10.0}   # DT = 0.04, final T = 10 (seed 3599-3601)
-collision_warning: {enabled: false}
+# no collision monitor (the speed-switching study has no ship alongside)
 vessels:
   - name: A
     hull: ../../hulls/mariner/mariner.yaml

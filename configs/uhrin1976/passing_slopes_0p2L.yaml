@@ -28,3 +28,5 @@ interactions:
     grid: coded
     interpolation: legacy
     apply_to: control
+monitors:
+  - type: collision_warning      # |ADY| < 25 ft and |ADX| < 1 L (thesis seed 6778, 7037)

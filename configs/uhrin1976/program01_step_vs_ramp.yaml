@@ -25,3 +25,5 @@ vessels:
         start_T: 2.0
         rate_deg_per_T: 41.6953   # DELRM = 2 deg/s * LUC (seed line 6118)
         cap_rad: 0.2618
+monitors:
+  - type: collision_warning      # |ADY| < 25 ft and |ADX| < 1 L (thesis seed 6778, 7037)

@@ -52,3 +52,5 @@ vessels:
     actuators:
       - type: rudder_servo
         initial_deg: -5.0            # D2DIC
+monitors:
+  - type: collision_warning      # |ADY| < 25 ft and |ADX| < 1 L (thesis seed 6778, 7037)

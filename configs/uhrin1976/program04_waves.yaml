@@ -84,3 +84,5 @@ vessels:
         WS_kt: 5.0
         WFMA: 0.1137
         apply: false
+monitors:
+  - type: collision_warning      # |ADY| < 25 ft and |ADX| < 1 L (thesis seed 6778, 7037)

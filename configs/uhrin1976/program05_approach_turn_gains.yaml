@@ -50,3 +50,5 @@ guidance:
     SPD01: 1.0
     SPD02: 1.50
     evaluate: per_sample       # ADX comes from TRANS in the DYNAMIC section: held per step
+monitors:
+  - type: collision_warning      # |ADY| < 25 ft and |ADX| < 1 L (seed 6778, 7037)

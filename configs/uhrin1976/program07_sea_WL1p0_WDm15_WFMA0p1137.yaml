@@ -64,3 +64,5 @@ events:
     value: 5.0
     from_T: 35.0
     to_T: 36.0
+monitors:
+  - type: collision_warning      # |ADY| < 25 ft and |ADX| < 1 L (seed 6778, 7037)

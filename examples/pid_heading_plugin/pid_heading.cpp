@@ -56,8 +56,12 @@ class PidHeading : public helmsman::GuidanceLaw {
     Gains gains;
     double rudder_limit_deg = 30;
     double time_scale_s = 1;              // seconds per unit T
+    helmsman::CommandPort rudder{"rudder_deg", "deg"};
   };
   explicit PidHeading(Params p) : p_(std::move(p)) {}
+  // The rudder command it writes (`command:`, default rudder_deg), resolved at load.
+  std::vector<helmsman::ChannelSpec> CommandsWritten() const override { return {p_.rudder.Spec()}; }
+  void Connect(const helmsman::ChannelMap& m) override { p_.rudder.Connect(m); }
 
   std::unique_ptr<helmsman::RunMemory> AllocateMemory() const override {
     auto m = std::make_unique<PidMemory>();
@@ -85,7 +89,7 @@ class PidHeading : public helmsman::GuidanceLaw {
     m->saturated = std::fabs(-u) > p_.rudder_limit_deg;
     m->error_deg = e;
     m->rudder_cmd_deg = cmd;
-    out.rudder_deg = cmd;
+    out[p_.rudder.slot] = cmd;
   }
 
   helmsman::Columns RecordColumns() const override {
@@ -154,6 +158,7 @@ std::unique_ptr<helmsman::GuidanceLaw> Make(const helmsman::ConfigNode& c,
   p.rudder_limit_deg = c.Number("rudder_limit_deg", 30.0, 0.0, 90.0);
   if (!(ctx.time_scale_s > 0)) c.Fail("the scenario has no time scale (seconds per unit T)", "");
   p.time_scale_s = ctx.time_scale_s;
+  p.rudder.name = c.Optional<std::string>("command", p.rudder.name);
   return std::make_unique<PidHeading>(std::move(p));
 }
 

@@ -17,9 +17,11 @@ class CommandPulse : public Event {
                double from, double to, bool add)
       : vessel_(vessel), vname_(std::move(vname)), command_(std::move(command)), value_(value),
         from_(from), to_(to), add_(add) {}
+  std::vector<ChannelSpec> CommandsWritten() const override { return {{command_, "", 0}}; }
+  void Connect(const ChannelMap& m) override { slot_ = m.Command(command_); }
   void Apply(double T, std::vector<Commands>& cmds) const override {
     if (T < from_ || T >= to_) return;
-    double& target = command_ == "rudder_deg" ? cmds[vessel_].rudder_deg : cmds[vessel_].speed;
+    double& target = cmds[vessel_][slot_];
     target = add_ ? target + value_ : value_;
   }
   std::string Describe() const override {
@@ -34,10 +36,13 @@ class CommandPulse : public Event {
   std::string vname_, command_;
   double value_, from_, to_;
   bool add_;
+  std::size_t slot_ = 0;
 };
 
 std::unique_ptr<Event> MakeCommandPulse(const ConfigNode& p, const BuildContext& ctx) {
-  std::string cmd = p.Choice("command", {"rudder_deg", "speed"});
+  // Any command channel of the vessel (checked when the scenario connects the channels).
+  const std::string cmd = p.Require<std::string>("command");
+  if (cmd.empty()) p.Child("command").Fail("empty command name", "name a command of the vessel, e.g. rudder_deg");
   double value = p.Number("value");
   // Times in T (from_T/to_T) or in real seconds (from_s/to_s).
   auto time = [&](const char* kT, const char* ks, double fallback) {
@@ -52,6 +57,14 @@ std::unique_ptr<Event> MakeCommandPulse(const ConfigNode& p, const BuildContext&
         .Fail("the end time " + TimeAsWritten(p, "to_T", "to_s", to) + " is not later than the start time " +
                   TimeAsWritten(p, "from_T", "from_s", from),
               "give an end time later than the start time");
+  }
+  // Events act at the integrator's evaluation times (DSL STEP), which are up to one step
+  // apart: a pulse shorter than the step could fall between them unseen.
+  if (ctx.dt_T > 0 && to - from < ctx.dt_T * (1 - 1e-9)) {
+    p.Child(p.Has("to_s") ? "to_s" : "to_T")
+        .Fail("the pulse lasts " + FormatNumber(to - from) + " T, less than the step dt_T = " + FormatNumber(ctx.dt_T) +
+                  ", so it could fall between the integrator's evaluation times",
+              "use a step no longer than the pulse");
   }
   std::string mode = p.Choice("mode", {"set", "add"}, "set");
   return std::make_unique<CommandPulse>(ctx.vessel_index, ctx.vessel, cmd, value, from, to,

@@ -14,6 +14,12 @@ namespace helmsman {
 struct ScenarioLoader {
   Scenario& s;
   const Registry& reg;
+  // The YAML nodes of the components, for errors found when the channels are connected.
+  struct VesselNodes {
+    std::vector<ConfigNode> actuators, forces;
+  };
+  std::vector<VesselNodes> nodes;
+  std::vector<ConfigNode> guidance_nodes, event_nodes;
 
   static std::string IdOf(const ConfigNode& c, const std::string& type) {
     return c.Optional<std::string>("id", type);
@@ -56,6 +62,7 @@ struct ScenarioLoader {
     for (const auto& w : s.vessels_) c.vessel_names.push_back(w.name);
     c.time_scale_s = s.time_scale_s_;
     c.length_ft = s.length_ft_;
+    c.dt_T = s.integrator_.dt_T;
     if (v) c.initial_u = v->hull_states.specs[3].initial;
     return c;
   }
@@ -89,9 +96,6 @@ struct ScenarioLoader {
     specs[4].initial = init.Optional<double>("v", 0.0);
     specs[5].initial = init.Optional<double>("r", 0.0);
     v.hull_states.specs = specs;
-    ConfigNode cmd = vn.OptionalChild("commands");
-    v.initial_commands.rudder_deg = cmd.Optional<double>("rudder_deg", 0.0);
-    v.initial_commands.speed = cmd.Optional<double>("speed", std::nan(""));
   }
 
   void LoadComponents(const ConfigNode& vn, std::size_t index) {
@@ -106,6 +110,7 @@ struct ScenarioLoader {
       for (const auto& o : v.actuators)
         if (o.id == slot.id) a.Fail("duplicate actuator id '" + slot.id + "'", "give each an 'id:'");
       v.actuators.push_back(std::move(slot));
+      nodes[index].actuators.push_back(a);
     }
     for (const auto& f : vn.OptionalChild("forces").Items()) {
       ForceSlot slot;
@@ -113,6 +118,7 @@ struct ScenarioLoader {
       slot.id = IdOf(f, slot.type);
       slot.model = reg.Get<ForceModel>(slot.type, f.Child("type"))(f, ctx);
       v.forces.push_back(std::move(slot));
+      nodes[index].forces.push_back(f);
     }
     for (const auto& sn : vn.OptionalChild("sensors").Items()) {
       SensorSlot slot;
@@ -178,6 +184,7 @@ struct ScenarioLoader {
     auto vnodes = root.Child("vessels").Items();
     if (vnodes.empty()) root.Child("vessels").Fail("no vessels", "list at least one vessel");
     s.vessels_.resize(vnodes.size());
+    nodes.resize(vnodes.size());
     for (std::size_t i = 0; i < vnodes.size(); ++i) {
       CheckVesselName(vnodes[i].Child("name"));
       s.vessels_[i].name = vnodes[i].Require<std::string>("name");
@@ -262,6 +269,7 @@ struct ScenarioLoader {
           gn, Ctx(&s.vessels_[slot.vessel], slot.vessel));
       s.has_continuous_guidance_ = s.has_continuous_guidance_ || slot.model->HasContinuousPart();
       s.guidance_.push_back(std::move(slot));
+      guidance_nodes.push_back(gn);
     }
     // events
     for (const auto& en : root.OptionalChild("events").Items()) {
@@ -269,27 +277,25 @@ struct ScenarioLoader {
       slot.type = en.Require<std::string>("type");
       std::size_t vi = VesselRef(en, "vessel");
       slot.model = reg.Get<Event>(slot.type, en.Child("type"))(en, Ctx(&s.vessels_[vi], vi));
-      // Events act at the integrator's evaluation times (DSL STEP), which are up to one step
-      // apart: a command_pulse shorter than the step could fall between them unseen.
-      if (slot.type == "command_pulse") {
-        auto at = [&](const char* kT, const char* ks, double fallback) {
-          return en.Has(ks) ? en.Number(ks) / s.time_scale_s_ : en.Has(kT) ? en.Number(kT) : fallback;
-        };
-        const double length = at("to_T", "to_s", INFINITY) - at("from_T", "from_s", 0.0);
-        if (length < ic.dt_T * (1 - 1e-9)) {
-          en.Child(en.Has("to_s") ? "to_s" : "to_T")
-              .Fail("the pulse lasts " + FormatNumber(length) + " T, less than the step dt_T = " + FormatNumber(ic.dt_T) +
-                        ", so it could fall between the integrator's evaluation times",
-                    "use a step no longer than the pulse");
-        }
-      }
+      slot.vessel = vi;
+      event_nodes.push_back(en);
       s.events_.push_back(std::move(slot));
     }
-    // collision warning (defaults: the thesis's 25 ft test)
-    ConfigNode cw = root.OptionalChild("collision_warning");
-    s.collision_.enabled = cw.Optional<bool>("enabled", true);
-    s.collision_.ady_L = cw.Number("ady_L", 0.04744, 0.0, 1e6);
-    s.collision_.adx_L = cw.Number("adx_L", 1.0, 0.0, 1e6);
+    if (root.Has("collision_warning"))
+      root.Child("collision_warning")
+          .Fail("'collision_warning' is now a monitor plugin",
+                "write monitors: [{type: collision_warning, ady_L: ..., adx_L: ...}] (plugins/monitor_collision)");
+    // monitors: per-step checks that record events
+    for (const auto& mn : root.OptionalChild("monitors").Items()) {
+      MonitorSlot slot;
+      slot.type = mn.Require<std::string>("type");
+      slot.id = IdOf(mn, slot.type);
+      slot.model = reg.Get<Monitor>(slot.type, mn.Child("type"))(mn, Ctx(nullptr, 0));
+      s.monitors_.push_back(std::move(slot));
+    }
+    // channels: one layout per vessel from the declarations, then every component's slots
+    for (std::size_t i = 0; i < vnodes.size(); ++i) BuildLayout(vnodes[i], i);
+    for (std::size_t i = 0; i < vnodes.size(); ++i) ConnectVessel(i);
     // state layout
     std::size_t off = 0;
     auto add = [&](StateBlock& b, const std::string& prefix) {
@@ -309,6 +315,188 @@ struct ScenarioLoader {
   }
 
   static std::vector<std::string> KnownSchemes();
+
+  static std::string Names(const std::vector<ChannelSpec>& specs) {
+    std::string out;
+    for (const auto& c : specs) out += (out.empty() ? "" : ", ") + c.name;
+    return out.empty() ? std::string("(none)") : out;
+  }
+
+  // Collects the vessel's channel declarations and checks the connections:
+  //  * signals: one writer each (an actuator or force model); a signal an actuator reads is
+  //    written by an actuator listed before it; a required read needs a writer;
+  //  * commands: read by actuators; written by guidance laws, scripted events and the
+  //    `commands:` map (initial values). Precedence within one evaluation: the held value
+  //    (`commands:` or the declared initial, then what the last guidance sample set), then
+  //    continuous guidance parts, then events in file order. A written command nobody reads,
+  //    a required command nothing writes and an unknown name are errors.
+  void BuildLayout(const ConfigNode& vn, std::size_t vi) {
+    Vessel& v = s.vessels_[vi];
+    ChannelLayout& L = v.layout;
+    const std::string where_v = "vessel '" + v.name + "'";
+    auto add_signal = [&](const ChannelSpec& c) {
+      std::size_t k = L.SignalIndex(c.name);
+      if (k == std::string::npos) {
+        L.signals.push_back(c);
+        L.signal_writer.emplace_back();
+        k = L.signals.size() - 1;
+      }
+      return k;
+    };
+    // writers: actuators, then force models, in file order
+    auto write = [&](const std::vector<ChannelSpec>& specs, const std::string& who, const ConfigNode& node) {
+      for (const auto& c : specs) {
+        const std::size_t k = add_signal(c);
+        if (!L.signal_writer[k].empty())
+          node.Child("type").Fail("signal '" + c.name + "' of " + where_v + " is written by both " + L.signal_writer[k] +
+                                      " and " + who,
+                                  "one writer per signal: give one of them another output name, or remove one");
+        L.signal_writer[k] = who;
+        L.signals[k].initial = c.initial;
+        L.signals[k].unit = c.unit;
+      }
+    };
+    for (std::size_t a = 0; a < v.actuators.size(); ++a) {
+      const auto& slot = v.actuators[a];
+      const std::string who = "actuator '" + slot.id + "' (" + slot.type + ")";
+      // reads of earlier actuators' signals
+      for (const auto& c : slot.model->SignalsRead()) {
+        const std::size_t k = L.SignalIndex(c.name);
+        if (k != std::string::npos && !L.signal_writer[k].empty()) continue;
+        bool later = false;
+        for (std::size_t b = a + 1; b < v.actuators.size(); ++b)
+          for (const auto& w : v.actuators[b].model->SignalsWritten()) later = later || w.name == c.name;
+        if (later)
+          nodes[vi].actuators[a].Child("type").Fail(
+              who + " reads signal '" + c.name + "', which an actuator listed after it writes",
+              "list the writer before the reader under 'actuators:'");
+        if (c.required)
+          nodes[vi].actuators[a].Child("type").Fail(
+              who + " reads signal '" + c.name + "' [" + c.unit + "], which no component of " + where_v + " writes",
+              "add the actuator that writes it before this one; signals written now: " + WrittenSignals(L));
+        add_signal(c);
+      }
+      write(slot.model->SignalsWritten(), who, nodes[vi].actuators[a]);
+    }
+    for (std::size_t f = 0; f < v.forces.size(); ++f)
+      write(v.forces[f].model->SignalsWritten(), "force model '" + v.forces[f].id + "' (" + v.forces[f].type + ")",
+            nodes[vi].forces[f]);
+    // the hull's reads
+    for (const auto& c : v.hull->SignalsRead()) {
+      const std::size_t k = L.SignalIndex(c.name);
+      if (k != std::string::npos && !L.signal_writer[k].empty()) continue;
+      if (c.required)
+        vn.Child("hull").Fail("hull model '" + v.hull_type + "' reads signal '" + c.name + "' [" + c.unit +
+                                  "], which no component of " + where_v + " writes",
+                              "add an actuator that writes it; signals written now: " + WrittenSignals(L));
+      add_signal(c);
+    }
+    // a written signal nobody reads is allowed (recorded as <vessel>.sig.<name>).
+    for (std::size_t k = 0; k < L.signals.size(); ++k)
+      if (!L.signal_writer[k].empty()) v.recorded_signals.push_back(k);
+    v.signal_defaults.v.clear();
+    for (const auto& c : L.signals) v.signal_defaults.v.push_back(c.initial);
+
+    // commands read by actuators
+    for (const auto& slot : v.actuators) {
+      for (const auto& c : slot.model->CommandsRead()) {
+        std::size_t k = L.CommandIndex(c.name);
+        if (k == std::string::npos) {
+          L.commands.push_back(c);
+          L.command_readers.emplace_back();
+          k = L.commands.size() - 1;
+        }
+        L.command_readers[k] += (L.command_readers[k].empty() ? "" : ", ") + ("actuator '" + slot.id + "'");
+      }
+    }
+    std::vector<char> written(L.commands.size(), 0);
+    auto check_written = [&](const std::vector<ChannelSpec>& specs, const std::string& who, const ConfigNode& node) {
+      for (const auto& c : specs) {
+        const std::size_t k = L.CommandIndex(c.name);
+        if (k == std::string::npos)
+          node.Child("type").Fail(who + " writes command '" + c.name + "' [" + c.unit + "], which no component of " +
+                                      where_v + " reads",
+                                  "commands read on " + v.name + ": " + Names(L.commands) +
+                                      " (name the command in the law's parameters, or add the actuator that reads it)");
+        written[k] = 1;
+      }
+    };
+    for (std::size_t g = 0; g < s.guidance_.size(); ++g)
+      if (s.guidance_[g].vessel == vi)
+        check_written(s.guidance_[g].model->CommandsWritten(), "guidance law '" + s.guidance_[g].id + "'",
+                      guidance_nodes[g]);
+    for (std::size_t e = 0; e < s.events_.size(); ++e)
+      if (s.events_[e].vessel == vi)
+        check_written(s.events_[e].model->CommandsWritten(), "event '" + s.events_[e].type + "'", event_nodes[e]);
+    // initial values
+    v.initial_commands.v.clear();
+    for (const auto& c : L.commands) v.initial_commands.v.push_back(c.initial);
+    ConfigNode cmd = vn.OptionalChild("commands");
+    if (!cmd.IsNull() && !cmd.IsMap()) cmd.Fail("must be a map of command names to values", "e.g. {rudder_deg: 0}");
+    for (const auto& key : cmd.Keys()) {
+      const std::size_t k = L.CommandIndex(key);
+      if (k == std::string::npos)
+        cmd.Child(key).Fail("no component of " + where_v + " reads a command '" + key + "'",
+                            "commands read on " + v.name + ": " + Names(L.commands));
+      v.initial_commands.v[k] = cmd.Number(key);
+      written[k] = 1;
+    }
+    for (std::size_t k = 0; k < L.commands.size(); ++k)
+      if (L.commands[k].required && !written[k])
+        vn.Fail("command '" + L.commands[k].name + "' [" + L.commands[k].unit + "] read by " + L.command_readers[k] +
+                    " is set by nothing",
+                "give it a value under 'commands:' or add a guidance law or event that writes it");
+  }
+
+  static std::string WrittenSignals(const ChannelLayout& L) {
+    std::string out;
+    for (std::size_t k = 0; k < L.signals.size(); ++k)
+      if (!L.signal_writer[k].empty()) out += (out.empty() ? "" : ", ") + L.signals[k].name;
+    return out.empty() ? std::string("(none)") : out;
+  }
+
+  // The slots a component may ask for: the names it declared.
+  class Map : public ChannelMap {
+   public:
+    Map(const ChannelLayout& L, std::vector<ChannelSpec> cmds, std::vector<ChannelSpec> sigs, std::string who)
+        : L_(L), cmds_(std::move(cmds)), sigs_(std::move(sigs)), who_(std::move(who)) {}
+    std::size_t Command(const std::string& name) const override {
+      for (const auto& c : cmds_)
+        if (c.name == name) return L_.CommandIndex(name);
+      throw InternalError(who_ + " asked for command '" + name + "', which it did not declare");
+    }
+    std::size_t Signal(const std::string& name) const override {
+      for (const auto& c : sigs_)
+        if (c.name == name) return L_.SignalIndex(name);
+      throw InternalError(who_ + " asked for signal '" + name + "', which it did not declare");
+    }
+    bool HasCommand(const std::string& name) const override { return L_.CommandIndex(name) != std::string::npos; }
+    bool HasSignal(const std::string& name) const override { return L_.SignalIndex(name) != std::string::npos; }
+
+   private:
+    const ChannelLayout& L_;
+    std::vector<ChannelSpec> cmds_, sigs_;
+    std::string who_;
+  };
+
+  static std::vector<ChannelSpec> Cat(std::vector<ChannelSpec> a, const std::vector<ChannelSpec>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  }
+
+  void ConnectVessel(std::size_t vi) {
+    Vessel& v = s.vessels_[vi];
+    const ChannelLayout& L = v.layout;
+    v.hull->Connect(Map(L, {}, v.hull->SignalsRead(), "hull " + v.hull_type));
+    for (auto& a : v.actuators)
+      a.model->Connect(Map(L, a.model->CommandsRead(), Cat(a.model->SignalsWritten(), a.model->SignalsRead()),
+                           "actuator " + a.id));
+    for (auto& f : v.forces) f.model->Connect(Map(L, {}, f.model->SignalsWritten(), "force model " + f.id));
+    for (auto& g : s.guidance_)
+      if (g.vessel == vi) g.model->Connect(Map(L, g.model->CommandsWritten(), {}, "guidance law " + g.id));
+    for (auto& e : s.events_)
+      if (e.vessel == vi) e.model->Connect(Map(L, e.model->CommandsWritten(), {}, "event " + e.type));
+  }
 };
 
 }  // namespace helmsman
@@ -338,6 +526,18 @@ std::unique_ptr<Scenario> Scenario::Load(const std::string& path, PluginHost& ho
   return s;
 }
 
+std::size_t ChannelLayout::CommandIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < commands.size(); ++i)
+    if (commands[i].name == name) return i;
+  return std::string::npos;
+}
+
+std::size_t ChannelLayout::SignalIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < signals.size(); ++i)
+    if (signals[i].name == name) return i;
+  return std::string::npos;
+}
+
 std::size_t Scenario::VesselIndex(const std::string& name) const {
   for (std::size_t i = 0; i < vessels_.size(); ++i)
     if (vessels_[i].name == name) return i;
@@ -358,7 +558,9 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s) {
   for (std::size_t i = 0; i < n; ++i) held[i] = s.vessels()[i].initial_commands;
   cmd = held;
   signals.resize(n);
+  for (std::size_t i = 0; i < n; ++i) signals[i] = s.vessels()[i].signal_defaults;
   kin.resize(n);
+  kin_before_forces.resize(n);
   measurements.resize(n);
   actuator_memory.resize(n);
   force_memory.resize(n);
@@ -370,6 +572,7 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s) {
   }
   held_interaction.resize(s.interactions().size());
   for (const auto& g : s.guidance()) guidance_memory.push_back(g.model->AllocateMemory());
+  for (const auto& m : s.monitors()) monitor_memory.push_back(m.model->AllocateMemory());
 }
 
 void ScenarioData::ActuatorOutputs(double Tn, const std::vector<double>& xs) {
@@ -377,7 +580,8 @@ void ScenarioData::ActuatorOutputs(double Tn, const std::vector<double>& xs) {
   for (std::size_t i = 0; i < vs.size(); ++i) {
     const Vessel& v = vs[i];
     VesselSignals& s = signals[i];
-    s = VesselSignals{};
+    s.X = s.Y = s.N = s.K = 0;
+    std::copy(v.signal_defaults.v.begin(), v.signal_defaults.v.end(), s.v.begin());
     const double* hx = xs.data() + v.hull_states.offset;
     Kinematics& k = kin[i];
     k = Kinematics{hx[0], hx[1], hx[2], hx[3], hx[4], hx[5]};
@@ -386,7 +590,7 @@ void ScenarioData::ActuatorOutputs(double Tn, const std::vector<double>& xs) {
       ActuatorIO io{Tn, xs.data() + slot.states.offset, actuator_memory[i][a].get(), cmd[i], k};
       slot.model->Outputs(io, s);
     }
-    k.u = s.speed_set ? s.speed_u : hx[3];
+    k.u = v.hull->EffectiveSpeed(hx, s);
   }
 }
 
@@ -420,6 +624,7 @@ void ScenarioData::EvaluateOutputs(double Tn, const std::vector<double>& xs) {
     VesselSignals& s = signals[i];
     Kinematics& k = kin[i];
     const double* hx = xs.data() + v.hull_states.offset;
+    kin_before_forces[i] = k;
     for (std::size_t f = 0; f < v.forces.size(); ++f)
       v.forces[f].model->Apply(Tn, k, force_memory[i][f].get(), s);
     k.u = v.hull->EffectiveSpeed(hx, s);
@@ -472,7 +677,8 @@ WorldView ScenarioData::World() const {
   for (std::size_t i = 0; i < scenario_.vessels().size(); ++i) {
     w.vessels.push_back(VesselInfo{scenario_.vessels()[i].hull.get(), kin[i]});
     w.names.push_back(scenario_.vessels()[i].name);
-    w.rudder_deg.push_back(signals[i].rudder_rad * kRadToDeg);
+    w.commands.push_back(&cmd[i]);
+    w.signals.push_back(&signals[i]);
   }
   return w;
 }

@@ -103,9 +103,11 @@ std::vector<std::string> RecordColumns(const Scenario& s) {
   std::vector<std::string> c{"t_s", "T"};
   const auto& vs = s.vessels();
   for (const auto& v : vs) {
-    for (const char* k : {"x_L", "y_L", "psi_deg", "u", "v", "r", "rudder_deg", "speed_kt",
-                          "cmd.rudder_deg", "cmd.speed"})
-      c.push_back(v.name + "." + k);
+    for (const char* k : {"x_L", "y_L", "psi_deg", "u", "v", "r"}) c.push_back(v.name + "." + k);
+    for (const auto& n : v.hull->RecordColumns().names) c.push_back(v.name + "." + n);
+    c.push_back(v.name + ".speed_kt");
+    for (const auto& cs : v.layout.commands) c.push_back(v.name + ".cmd." + cs.name);
+    for (std::size_t k : v.recorded_signals) c.push_back(v.name + ".sig." + v.layout.signals[k].name);
     for (const auto& a : v.actuators) {
       for (const auto& sp : a.states.specs) c.push_back(v.name + "." + a.id + "." + sp.name);
       for (const auto& n : a.model->RecordColumns().names) c.push_back(v.name + "." + a.id + "." + n);
@@ -137,8 +139,15 @@ void RecordRow(const Scenario& s, ScenarioData& d, std::vector<double>& row) {
   for (std::size_t i = 0; i < vs.size(); ++i) {
     const Vessel& v = vs[i];
     const Kinematics& k = d.kin[i];
-    row.insert(row.end(), {k.x, k.y, k.psi * kRadToDeg, k.u, k.v, k.r, d.signals[i].rudder_rad * kRadToDeg,
-                           k.u * v.hull->speed_kt(), d.cmd[i].rudder_deg, d.cmd[i].speed});
+    row.insert(row.end(), {k.x, k.y, k.psi * kRadToDeg, k.u, k.v, k.r});
+    if (std::size_t n = v.hull->RecordColumns().names.size()) {
+      std::vector<double> extra(n, 0.0);
+      v.hull->Record(d.x.data() + v.hull_states.offset, d.signals[i], extra.data());
+      row.insert(row.end(), extra.begin(), extra.end());
+    }
+    row.push_back(k.u * v.hull->speed_kt());
+    row.insert(row.end(), d.cmd[i].v.begin(), d.cmd[i].v.end());
+    for (std::size_t sk : v.recorded_signals) row.push_back(d.signals[i].v[sk]);
     for (std::size_t a = 0; a < v.actuators.size(); ++a) {
       const auto& slot = v.actuators[a];
       const double* ax = d.x.data() + slot.states.offset;
@@ -167,12 +176,9 @@ void RecordRow(const Scenario& s, ScenarioData& d, std::vector<double>& row) {
     row.insert(row.end(), {p.Xa, p.Ya, p.Na, p.Xb, p.Yb, p.Nb});
   }
   for (std::size_t i = 1; i < vs.size(); ++i) {
-    // TRANS (reconstructed, thesis digest 8.1): B relative to A in A's heading axes.
-    const Kinematics& a = d.kin[0];
-    const Kinematics& b = d.kin[i];
-    const double dx = b.x - a.x, dy = b.y - a.y;
-    row.push_back(dx * std::cos(a.psi) + dy * std::sin(a.psi));
-    row.push_back(-dx * std::sin(a.psi) + dy * std::cos(a.psi));
+    const RelativePosition rp = Relative(d.kin[0], d.kin[i]);
+    row.push_back(rp.ahead);
+    row.push_back(rp.starboard);
   }
   const auto& gs = s.guidance();
   for (std::size_t g = 0; g < gs.size(); ++g) {
@@ -199,8 +205,6 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
   };
   std::vector<double> row;
   RunResult res;
-  std::vector<char> warned(s.vessels().size(), 0);
-  const CollisionWarning& cw = s.collision_warning();
   if (rec) rec->Begin(RecordColumns(s));
   try {
     for (d.step = 0;; ++d.step) {
@@ -215,27 +219,10 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
                                                VesselInfo{s.vessels()[in.b].hull.get(), d.kin[in.b]});
       }
       d.Measure();
-      if (cw.enabled) {
-        const Kinematics& a = d.kin[0];
-        for (std::size_t i = 1; i < s.vessels().size(); ++i) {
-          const Kinematics& b = d.kin[i];
-          const double dx = b.x - a.x, dy = b.y - a.y;
-          const double adx = dx * std::cos(a.psi) + dy * std::sin(a.psi);
-          const double ady = -dx * std::sin(a.psi) + dy * std::cos(a.psi);
-          const bool now = std::fabs(ady) < cw.ady_L && std::fabs(adx) < cw.adx_L;
-          if (now != static_cast<bool>(warned[i])) {
-            std::ostringstream os;
-            os.precision(5);
-            os << (now ? "collision warning: separation less than " +
-                             std::to_string(static_cast<int>(std::lround(cw.ady_L * s.vessels()[0].hull->length_ft()))) +
-                             " ft between "
-                       : std::string("collision warning cleared: "))
-               << s.vessels()[0].name << " and " << s.vessels()[i].name << " (ADX = " << adx << " L, ADY = " << ady
-               << " L)";
-            res.events.push_back({d.T, os.str()});
-            warned[i] = now;
-          }
-        }
+      if (!s.monitors().empty()) {
+        const WorldView w = d.World();
+        for (std::size_t m = 0; m < s.monitors().size(); ++m)
+          s.monitors()[m].model->Check(w, d.monitor_memory[m].get(), res.events);
       }
       const auto& gs = s.guidance();
       bool sampled = false;
@@ -279,11 +266,9 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
                         d.cmd[i], d.kin[i]};
           v.actuators[a].model->EndStep(io);
         }
-        // Force models see the speed without the offsets they add themselves (as in Apply).
-        Kinematics k = d.kin[i];
-        k.u -= d.signals[i].speed_offset;
+        // Force models see the motion without the offsets they add themselves (as in Apply).
         for (std::size_t f2 = 0; f2 < v.forces.size(); ++f2)
-          v.forces[f2].model->EndStep(d.T, h, k, d.force_memory[i][f2].get());
+          v.forces[f2].model->EndStep(d.T, h, d.kin_before_forces[i], d.force_memory[i][f2].get());
       }
     }
   } catch (...) {

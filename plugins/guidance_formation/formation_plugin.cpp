@@ -34,8 +34,14 @@ const TunableDef kTunables[] = {
 
 class FormationStation : public GuidanceLaw {
  public:
-  FormationStation(Params p, std::string sensor, std::string guide_name)
-      : p_(p), sensor_(std::move(sensor)), guide_(std::move(guide_name)) {}
+  FormationStation(Params p, std::string sensor, std::string guide_name, CommandPort rudder, CommandPort speed)
+      : p_(p), sensor_(std::move(sensor)), guide_(std::move(guide_name)), rudder_(std::move(rudder)),
+        speed_(std::move(speed)) {}
+  std::vector<ChannelSpec> CommandsWritten() const override { return {rudder_.Spec(), speed_.Spec()}; }
+  void Connect(const ChannelMap& m) override {
+    rudder_.Connect(m);
+    speed_.Connect(m);
+  }
 
   std::unique_ptr<RunMemory> AllocateMemory() const override {
     auto m = std::make_unique<Memory>();
@@ -53,8 +59,8 @@ class FormationStation : public GuidanceLaw {
     rb.BB2 = c.measurements[Channel(c, pre + "BB2")];
     const Kinematics& k = c.world.vessels[c.controlled].kin;  // own ship only
     Step(m->p, c.T, rb, Own{k.psi, k.r, k.u}, m->s);
-    out.rudder_deg = m->s.rudder_cmd;
-    out.speed = m->s.speed_cmd;
+    out[rudder_.slot] = m->s.rudder_cmd;
+    out[speed_.slot] = m->s.speed_cmd;
   }
 
   Columns RecordColumns() const override {
@@ -101,6 +107,7 @@ class FormationStation : public GuidanceLaw {
   }
   Params p_;
   std::string sensor_, guide_;
+  CommandPort rudder_, speed_;
 };
 
 std::unique_ptr<GuidanceLaw> Make(const ConfigNode& c, const BuildContext& ctx) {
@@ -151,7 +158,9 @@ std::unique_ptr<GuidanceLaw> Make(const ConfigNode& c, const BuildContext& ctx) 
   p.min_speed = s.Number("min_speed", p.min_speed, 0.0, 10.0);
   p.max_speed = s.Number("max_speed", p.max_speed, 0.0, 10.0);
   if (p.min_speed > p.max_speed) s.Child("min_speed").Fail("exceeds max_speed", "min_speed <= max_speed");
-  return std::make_unique<FormationStation>(p, sensor, guide);
+  CommandPort rudder{c.Optional<std::string>("rudder_command", "rudder_deg"), "deg"};
+  CommandPort speed{c.Optional<std::string>("speed_command", "speed"), "u1"};
+  return std::make_unique<FormationStation>(p, sensor, guide, rudder, speed);
 }
 
 void Register(Registry& r) {

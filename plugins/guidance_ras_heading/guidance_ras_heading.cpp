@@ -53,7 +53,10 @@ class HdgrasAutopilot : public GuidanceLaw {
     double shrink_factor = 0.99;
     bool circular_mean = false;
     bool per_stage = true;
+    CommandPort rudder{"rudder_deg", "deg"};  // the command it writes (`command:`)
   };
+  std::vector<ChannelSpec> CommandsWritten() const override { return {p_.rudder.Spec()}; }
+  void Connect(const ChannelMap& m) override { p_.rudder.Connect(m); }
   explicit HdgrasAutopilot(Params p) : p_(std::move(p)) {
     for (const char* ch : {"R1", "B1", "BB1", "R2", "B2", "BB2"}) channel_names_.push_back(p_.sensor + "." + ch);
   }
@@ -134,7 +137,7 @@ class HdgrasAutopilot : public GuidanceLaw {
     }
     // The command at this instant with the new gains: held in per_sample mode; in per_stage
     // mode the continuous part overwrites it at every stage (kept for the held command).
-    out.rudder_deg = Steer(c, meas, *m);
+    out[p_.rudder.slot] = Steer(c, meas, *m);
   }
 
   bool HasContinuousPart() const override { return p_.per_stage; }
@@ -142,7 +145,7 @@ class HdgrasAutopilot : public GuidanceLaw {
   // DSL DERIVATIVE NOSORT: HDGRAS and the autopilot with the gains of the last Update().
   void EvaluateContinuous(const GuidanceContext& c, const RunMemory* mem, Commands& out) const override {
     const auto* m = static_cast<const RasMemory*>(mem);
-    out.rudder_deg = Steer(c, Read(c, *m), *m);
+    out[p_.rudder.slot] = Steer(c, Read(c, *m), *m);
   }
 
   Columns RecordColumns() const override {
@@ -331,6 +334,7 @@ std::unique_ptr<GuidanceLaw> MakeHdgrasAutopilot(const ConfigNode& c, const Buil
   p.shrink_factor = c.Number("arcsin_shrink_factor", 0.99, 1e-6, 1.0 - 1e-12);
   p.circular_mean = c.Choice("mean_bearing", {"arithmetic", "circular"}, "arithmetic") == "circular";
   p.per_stage = c.Choice("evaluate", {"per_stage", "per_sample"}, "per_stage") == "per_stage";
+  p.rudder.name = c.Optional<std::string>("command", p.rudder.name);
   return std::make_unique<HdgrasAutopilot>(p);
 }
 

@@ -77,14 +77,14 @@ void RasSpeed::Update(const GuidanceContext& c, RunMemory* m, Commands& out) con
   mem->adx = Adx(c);
   mem->speed_cmd = Command(mem->adx, mem->xofs);
   mem->updated = true;
-  out.speed = mem->speed_cmd;
+  out[p_.speed.slot] = mem->speed_cmd;
 }
 
 // At every integrator stage (the DSL DERIVATIVE section), with the offset the last sample set.
 void RasSpeed::EvaluateContinuous(const GuidanceContext& c, const RunMemory* m, Commands& out) const {
   const auto* mem = static_cast<const RasSpeedMemory*>(m);
   const double xofs = mem ? mem->xofs : p_.xofs_initial;
-  out.speed = Command(Adx(c), xofs);
+  out[p_.speed.slot] = Command(Adx(c), xofs);
 }
 
 void RasSpeed::Record(const RunMemory* m, double* out) const {
@@ -185,6 +185,7 @@ std::unique_ptr<GuidanceLaw> MakeRasSpeed(const ConfigNode& c, const BuildContex
     c.Child("sensor").Fail("'sensor' is used only with adx_source: sensor", "remove it, or set adx_source: sensor");
   }
   p.per_stage = c.Choice("evaluate", {"per_stage", "per_sample"}, "per_stage") == "per_stage";
+  p.speed.name = c.Optional<std::string>("command", p.speed.name);
   return std::make_unique<RasSpeed>(p);
 }
 

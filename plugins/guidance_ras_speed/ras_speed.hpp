@@ -21,6 +21,7 @@ enum class AdxSource {
 };
 
 struct RasSpeedParams {
+  CommandPort speed{"speed", "u1"};  // the command it writes (`command:`)
   Law law = Law::kSpdrec;
   std::size_t reference = 0;      // vessel index of ship A
   std::size_t controlled = 1;     // vessel index of ship B (from the BuildContext)
@@ -50,6 +51,8 @@ struct RasSpeedMemory : RunMemory {
 class RasSpeed : public GuidanceLaw {
  public:
   explicit RasSpeed(RasSpeedParams p) : p_(std::move(p)) {}
+  std::vector<ChannelSpec> CommandsWritten() const override { return {p_.speed.Spec()}; }
+  void Connect(const ChannelMap& m) override { p_.speed.Connect(m); }
 
   std::unique_ptr<RunMemory> AllocateMemory() const override;
   void Update(const GuidanceContext& c, RunMemory* m, Commands& out) const override;

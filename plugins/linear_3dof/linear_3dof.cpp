@@ -53,11 +53,11 @@ std::vector<StateSpec> Linear3Dof::States() const {
 //   x' = u cos psi - v sin psi;  y' = u sin psi + v cos psi;  psi' = r
 void Linear3Dof::Derivatives(double, const double* x, const VesselSignals& s, double* dx) const {
   const double psi = x[2], u_state = x[3], v = x[4], r = x[5];
-  const double u = EffectiveSpeed(x, s);
-  const double d = s.rudder_rad;
-  const double IF1 = k_.KA1 * (d + s.eq_rudder_Y) + s.Y;
-  const double IF2 = k_.KB1 * (d + s.eq_rudder_N) + s.N;
-  const double IF3 = k_.KC1 * (d + s.eq_rudder_X) + k_.NC + s.X;
+  const double u = sig_.Effective(x, s);
+  const double d = s[sig_.rudder];
+  const double IF1 = k_.KA1 * (d + s[sig_.eq_Y]) + s.Y;
+  const double IF2 = k_.KB1 * (d + s[sig_.eq_N]) + s.N;
+  const double IF3 = k_.KC1 * (d + s[sig_.eq_X]) + k_.NC + s.X;
   const double I1 = -k_.B11 * v - k_.B21 * r + IF1;
   const double I2 = -k_.B12 * v - k_.B22 * r + IF2;
   const double I3 = -k_.B33 * u_state + IF3;
@@ -66,7 +66,7 @@ void Linear3Dof::Derivatives(double, const double* x, const VesselSignals& s, do
   dx[2] = r;
   // When a propulsion plant sets the speed, the hull's surge equation is not used (the
   // thesis's CDDOT2 "computed but unused", digest 2.3); its state is frozen.
-  dx[3] = s.speed_set ? 0.0 : I3 / k_.A33;
+  dx[3] = sig_.SpeedSet(s) ? 0.0 : I3 / k_.A33;
   dx[4] = (I1 * k_.A22 - I2 * k_.A21) / k_.D;
   dx[5] = (I2 * k_.A11 - I1 * k_.A12) / k_.D;
 }

@@ -4,7 +4,10 @@
 //                   angle, alternating, for a number of cycles; then amidships
 //   pull_out        rudder to rudder_deg until the yaw rate is steady, then amidships
 //   spiral          Dieudonne spiral: a stepped rudder sequence, dwell_T per step
-// All laws are sampled (Update() once per period) and write Commands::rudder_deg only.
+// All laws are sampled (Update() once per period) and write one rudder command, or several:
+// `command: rudder_deg` (the default) or `commands: [port_rudder_deg, stbd_rudder_deg]`.
+// Every angle is relative to the trim rudder `trim_deg` (default 0), the rudder that holds
+// the approach straight; before execute and "amidships" mean the trim rudder.
 // Sign: Helmsman/thesis rudder, delta > 0 = left rudder = turn to PORT; `side: starboard`
 // therefore commands negative delta. Heading change chi = s (psi - psi_execute), s = +1 for
 // a starboard turn. See README.md beside this file.
@@ -60,7 +63,39 @@ void RecordBase(const ManoeuvreMemory& m, double* out) {
   out[4] = m.psi0 * kRadToDeg;
 }
 
-class LawBase : public GuidanceLaw {
+// The rudder commands a law writes, and the trim they are relative to.
+class RudderLaw : public GuidanceLaw {
+ public:
+  void Configure(const ConfigNode& p) {
+    if (p.Has("command") && p.Has("commands"))
+      p.Child("commands").Fail("give either 'command' or 'commands'", "not both");
+    if (p.Has("commands")) {
+      for (const auto& it : p.Child("commands").Items()) ports_.push_back({it.As<std::string>(), "deg"});
+      if (ports_.empty()) p.Child("commands").Fail("must name at least one command", "e.g. [rudder_deg]");
+    } else {
+      ports_.push_back({p.Optional<std::string>("command", "rudder_deg"), "deg"});
+    }
+    trim_ = p.Number("trim_deg", 0.0, -90.0, 90.0);
+  }
+  std::vector<ChannelSpec> CommandsWritten() const override {
+    std::vector<ChannelSpec> out;
+    for (const auto& c : ports_) out.push_back(c.Spec());
+    return out;
+  }
+  void Connect(const ChannelMap& m) override {
+    for (auto& c : ports_) c.Connect(m);
+  }
+
+ protected:
+  // Writes trim + value (deg) to every rudder command.
+  void Write(Commands& out, double value) const {
+    for (const auto& c : ports_) out[c.slot] = trim_ + value;
+  }
+  std::vector<CommandPort> ports_;
+  double trim_ = 0;
+};
+
+class LawBase : public RudderLaw {
  public:
   std::unique_ptr<RunMemory> AllocateMemory() const override { return std::make_unique<ManoeuvreMemory>(); }
   Columns RecordColumns() const override { return {kBaseColumns}; }
@@ -78,7 +113,7 @@ class TurningCircle : public LawBase {
     Track(c, start_, s_, m);
     m.phase = m.executed ? 1 : 0;
     m.rudder_cmd = m.executed ? -s_ * delta_ : 0.0;
-    out.rudder_deg = m.rudder_cmd;
+    Write(out, m.rudder_cmd);
   }
 
  private:
@@ -116,7 +151,7 @@ class Zigzag : public LawBase {
         }
       }
     }
-    out.rudder_deg = m.rudder_cmd;
+    Write(out, m.rudder_cmd);
   }
 
  private:
@@ -128,7 +163,7 @@ class Zigzag : public LawBase {
 // Pull-out: rudder -s*delta from start_T; released to amidships once the yaw rate has been
 // steady (|dr/dT| <= steady_tol * max(|r|, 1e-3)) for steady_window_T, not before
 // min_hold_T after execute, and at the latest hold_T after execute.
-class PullOut : public GuidanceLaw {
+class PullOut : public RudderLaw {
  public:
   PullOut(double delta, double s, double start, double min_hold, double hold, double tol, double window)
       : delta_(delta), s_(s), start_(start), min_hold_(min_hold), hold_(hold), tol_(tol), window_(window) {}
@@ -163,7 +198,7 @@ class PullOut : public GuidanceLaw {
     }
     m.r_last = r;
     m.count = c.T;
-    out.rudder_deg = m.rudder_cmd;
+    Write(out, m.rudder_cmd);
   }
   Columns RecordColumns() const override {
     return {{"phase", "heading_change_deg", "rudder_cmd_deg", "T_release", "r_release"}};
@@ -204,7 +239,7 @@ class Spiral : public LawBase {
       m.count = static_cast<double>(k);
       m.rudder_cmd = steps_[static_cast<std::size_t>(k)];
     }
-    out.rudder_deg = m.rudder_cmd;
+    Write(out, m.rudder_cmd);
   }
 
  private:
@@ -213,8 +248,10 @@ class Spiral : public LawBase {
 };
 
 std::unique_ptr<GuidanceLaw> MakeTurning(const ConfigNode& p, const BuildContext&) {
-  return std::make_unique<TurningCircle>(p.Number("rudder_deg", 35.0, 0.0, 90.0), SideSign(p),
-                                         p.Number("start_T", 2.0, 0.0, INFINITY));
+  auto law = std::make_unique<TurningCircle>(p.Number("rudder_deg", 35.0, 0.0, 90.0), SideSign(p),
+                                             p.Number("start_T", 2.0, 0.0, INFINITY));
+  law->Configure(p);
+  return law;
 }
 
 std::unique_ptr<GuidanceLaw> MakeZigzag(const ConfigNode& p, const BuildContext&) {
@@ -222,18 +259,22 @@ std::unique_ptr<GuidanceLaw> MakeZigzag(const ConfigNode& p, const BuildContext&
   const double check = p.Number("heading_deg", delta, 1e-6, 180.0);
   const double cycles = p.Number("cycles", 2.0, 1.0, 1000.0);
   if (cycles != std::floor(cycles)) p.Child("cycles").Fail("must be a whole number", "1, 2, 3, ...");
-  return std::make_unique<Zigzag>(delta, check, SideSign(p), p.Number("start_T", 2.0, 0.0, INFINITY),
-                                  static_cast<int>(cycles));
+  auto law = std::make_unique<Zigzag>(delta, check, SideSign(p), p.Number("start_T", 2.0, 0.0, INFINITY),
+                                      static_cast<int>(cycles));
+  law->Configure(p);
+  return law;
 }
 
 std::unique_ptr<GuidanceLaw> MakePullOut(const ConfigNode& p, const BuildContext&) {
   const double min_hold = p.Number("min_hold_T", 10.0, 0.0, INFINITY);
   const double hold = p.Number("hold_T", 40.0, 0.0, INFINITY);
   if (hold < min_hold) p.Child("hold_T").Fail("must be >= min_hold_T", "");
-  return std::make_unique<PullOut>(p.Number("rudder_deg", 20.0, 0.0, 90.0), SideSign(p),
-                                   p.Number("start_T", 2.0, 0.0, INFINITY), min_hold, hold,
-                                   p.Number("steady_tol", 0.002, 0.0, 1.0),
-                                   p.Number("steady_window_T", 2.0, 0.0, INFINITY));
+  auto law = std::make_unique<PullOut>(p.Number("rudder_deg", 20.0, 0.0, 90.0), SideSign(p),
+                                       p.Number("start_T", 2.0, 0.0, INFINITY), min_hold, hold,
+                                       p.Number("steady_tol", 0.002, 0.0, 1.0),
+                                       p.Number("steady_window_T", 2.0, 0.0, INFINITY));
+  law->Configure(p);
+  return law;
 }
 
 std::unique_ptr<GuidanceLaw> MakeSpiral(const ConfigNode& p, const BuildContext&) {
@@ -252,8 +293,10 @@ std::unique_ptr<GuidanceLaw> MakeSpiral(const ConfigNode& p, const BuildContext&
     }
     if (steps.empty()) sn.Fail("must list at least one rudder angle", "");
   }
-  return std::make_unique<Spiral>(steps, p.Number("dwell_T", 20.0, 1e-6, INFINITY),
-                                  p.Number("start_T", 2.0, 0.0, INFINITY));
+  auto law = std::make_unique<Spiral>(steps, p.Number("dwell_T", 20.0, 1e-6, INFINITY),
+                                      p.Number("start_T", 2.0, 0.0, INFINITY));
+  law->Configure(p);
+  return law;
 }
 
 }  // namespace

@@ -1,12 +1,14 @@
 # nonlinear_3dof: Hull type `nonlinear_3dof` (Abkowitz-style Taylor expansion from data).
 helmsman_add_plugin(nonlinear_3dof nonlinear_3dof.cpp nonlinear_3dof_plugin.cpp)
+# hull_signals.hpp: the thesis-style hull signals, shared with linear_3dof
+target_include_directories(nonlinear_3dof PRIVATE ${CMAKE_SOURCE_DIR}/plugins/linear_3dof)
 
 if(HELMSMAN_BUILD_TESTS)
   # The model source is compiled in (not the plugin file, so no second manifest symbol);
   # linear_3dof is loaded as a plugin library for the linear-limit comparison.
   add_executable(test_nonlinear_3dof test/test_nonlinear_3dof.cpp nonlinear_3dof.cpp)
   target_link_libraries(test_nonlinear_3dof PRIVATE helmsman_core GTest::gtest_main)
-  target_include_directories(test_nonlinear_3dof PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(test_nonlinear_3dof PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/plugins/linear_3dof)
   target_compile_definitions(test_nonlinear_3dof PRIVATE
     HELMSMAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     NONLINEAR_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test"

@@ -181,15 +181,15 @@ std::vector<StateSpec> Nonlinear3Dof::States() const {
 // c_ext = 1 (half_rho_U2 data) or 1/2 (rho_U2 data). See README.md section 2.
 void Nonlinear3Dof::Derivatives(double, const double* x, const VesselSignals& s, double* dx) const {
   const double psi = x[2], v = x[4], r = x[5];
-  const double u_water = s.speed_set ? s.speed_u : x[3];   // hydrodynamic surge speed
-  const double u_e = EffectiveSpeed(x, s);                 // kinematic surge speed
-  const double d = s.rudder_rad;
+  const double u_water = sig_.WaterSpeed(x, s);  // hydrodynamic surge speed
+  const double u_e = sig_.Effective(x, s);       // kinematic surge speed
+  const double d = s[sig_.rudder];
   const Expansion::Primes p = e_.ToPrime(u_water, v, r);
   std::array<double, 3> f = e_.Forces(p, d);
   const auto& kd = e_.rudder_linear();
-  f[0] += kd[0] * s.eq_rudder_X;
-  f[1] += kd[1] * s.eq_rudder_Y;
-  f[2] += kd[2] * s.eq_rudder_N;
+  f[0] += kd[0] * s[sig_.eq_X];
+  f[1] += kd[1] * s[sig_.eq_Y];
+  f[2] += kd[2] * s[sig_.eq_N];
   const double U2 = p.U * p.U;
   const double cext = e_.conventions().half_rho ? 1.0 : 0.5;
   const std::array<double, 3> rhs{U2 * f[0] + cext * s.X, U2 * f[1] + cext * s.Y, U2 * f[2] + cext * s.N};
@@ -197,7 +197,7 @@ void Nonlinear3Dof::Derivatives(double, const double* x, const VesselSignals& s,
   dx[0] = u_e * std::cos(psi) - v * std::sin(psi);
   dx[1] = u_e * std::sin(psi) + v * std::cos(psi);
   dx[2] = r;
-  dx[3] = s.speed_set ? 0.0 : a[0];  // a propulsion plant owns the speed: state frozen
+  dx[3] = sig_.SpeedSet(s) ? 0.0 : a[0];  // a propulsion plant owns the speed: state frozen
   dx[4] = a[1];
   dx[5] = a[2];
 }

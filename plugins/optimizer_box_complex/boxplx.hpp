@@ -15,15 +15,17 @@
 #include <vector>
 
 #include "helmsman/optim.hpp"
+#include "helmsman/random.hpp"
 
 namespace helmsman::box {
 
 // IBM SSP RANDU exactly as listed in BOXPLX (seed lines 2346-2351):
 //   IQR = IQR*65539 ; IF (IQR.LT.0) IQR = IQR+2147483647+1 ; RQX = FLOAT(IQR)*.4656613E-9
 // i.e. IQR <- 65539*IQR mod 2^31 (32-bit two's-complement wrap). RQX in double precision.
-class Randu {
+// The generator is helmsman/random.hpp's Lcg65539; BOXPLX's own part is the seed.
+class Randu : public random::Lcg65539 {
  public:
-  explicit Randu(std::uint32_t iqr) : iqr_(iqr & 0x7FFFFFFFu) {}
+  explicit Randu(std::uint32_t iqr) : random::Lcg65539(iqr) {}
   // The starting value from the caller's R (seed lines 2268-2270): R outside (0, 1) is
   // replaced by 1/3; IQR = R*1.E7 (truncated to an integer), made odd by adding 101.
   static std::uint32_t SeedFromR(double R) {
@@ -36,15 +38,6 @@ class Randu {
     if (iqr % 2 == 0) iqr += 101;
     return iqr;
   }
-  std::uint32_t NextInt() {
-    iqr_ = static_cast<std::uint32_t>((static_cast<std::uint64_t>(iqr_) * 65539u) & 0x7FFFFFFFu);
-    return iqr_;
-  }
-  double Next() { return static_cast<double>(NextInt()) * 0.4656613e-9; }
-  std::uint32_t state() const { return iqr_; }
-
- private:
-  std::uint32_t iqr_;
 };
 
 struct Settings {

@@ -17,6 +17,7 @@
 
 #include "helmsman/config.hpp"
 #include "helmsman/plugin.hpp"
+#include "hull_signals.hpp"  // plugins/linear_3dof: the signals this plant writes
 
 namespace helmsman::propulsion {
 
@@ -24,7 +25,29 @@ struct DelayLine : RunMemory {
   std::deque<std::pair<double, double>> hist;  // (T, e) after each accepted step
 };
 
-class FirstOrderDelay : public Actuator {
+// Channels: the speed command `speed` (units of u1, unset = NaN) and the thesis hulls'
+// propulsion shortcut (plugins/linear_3dof/hull_signals.hpp): these plants set the surge
+// speed directly.
+constexpr const char* kSpeedCommand = "speed";
+ChannelSpec SpeedCommand() { return {kSpeedCommand, "u1", std::nan("")}; }
+
+class SpeedPlant : public Actuator {
+ protected:
+  static std::vector<ChannelSpec> SpeedSignals() {
+    return {{ThesisHullSignals::kSpeedSet, "1", 0.0}, {ThesisHullSignals::kSpeedU, "u1", 0.0}};
+  }
+  void ConnectSpeed(const ChannelMap& m) {
+    set_ = m.Signal(ThesisHullSignals::kSpeedSet);
+    u_ = m.Signal(ThesisHullSignals::kSpeedU);
+  }
+  void SetSpeed(VesselSignals& s, double u) const {
+    s[set_] = 1.0;
+    s[u_] = u;
+  }
+  std::size_t set_ = 0, u_ = 0;
+};
+
+class FirstOrderDelay : public SpeedPlant {
  public:
   struct Params {
     double K, G_per_T, delay_T, startup_T, base, initial_u;
@@ -33,16 +56,19 @@ class FirstOrderDelay : public Actuator {
   explicit FirstOrderDelay(Params p) : p_(p) {}
 
   std::vector<StateSpec> States() const override { return {{"speed", p_.initial_u, "u1"}}; }
+  std::vector<ChannelSpec> CommandsRead() const override { return {SpeedCommand()}; }
+  std::vector<ChannelSpec> SignalsWritten() const override { return SpeedSignals(); }
+  void Connect(const ChannelMap& m) override {
+    cmd_ = m.Command(kSpeedCommand);
+    ConnectSpeed(m);
+  }
   std::unique_ptr<RunMemory> AllocateMemory() const override { return std::make_unique<DelayLine>(); }
 
-  void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
-    s.speed_set = true;
-    s.speed_u = io.x[0];
-  }
+  void Outputs(const ActuatorIO& io, VesselSignals& s) const override { SetSpeed(s, io.x[0]); }
 
   // Demand minus base at time T, from the current command.
   double Excess(const Commands& c) const {
-    const double cmd = std::isnan(c.speed) ? (p_.speed_form ? p_.initial_u : p_.base) : c.speed;
+    const double cmd = std::isnan(c[cmd_]) ? (p_.speed_form ? p_.initial_u : p_.base) : c[cmd_];
     const double demand = p_.speed_form ? cmd / p_.K : cmd;
     return demand - p_.base;
   }
@@ -92,6 +118,7 @@ class FirstOrderDelay : public Actuator {
 
  private:
   Params p_;
+  std::size_t cmd_ = 0;
 };
 
 std::unique_ptr<Actuator> MakeFirstOrderDelay(const ConfigNode& c, const BuildContext& ctx) {
@@ -116,16 +143,15 @@ std::unique_ptr<Actuator> MakeFirstOrderDelay(const ConfigNode& c, const BuildCo
 }
 
 // The reference ship at constant speed: u = speed (default its initial speed).
-class ConstantSpeed : public Actuator {
+class ConstantSpeed : public SpeedPlant {
  public:
-  explicit ConstantSpeed(double u) : u_(u) {}
-  void Outputs(const ActuatorIO&, VesselSignals& s) const override {
-    s.speed_set = true;
-    s.speed_u = u_;
-  }
+  explicit ConstantSpeed(double u) : speed_(u) {}
+  std::vector<ChannelSpec> SignalsWritten() const override { return SpeedSignals(); }
+  void Connect(const ChannelMap& m) override { ConnectSpeed(m); }
+  void Outputs(const ActuatorIO&, VesselSignals& s) const override { SetSpeed(s, speed_); }
 
  private:
-  double u_;
+  double speed_;
 };
 
 std::unique_ptr<Actuator> MakeConstantSpeed(const ConfigNode& c, const BuildContext& ctx) {
@@ -135,16 +161,22 @@ std::unique_ptr<Actuator> MakeConstantSpeed(const ConfigNode& c, const BuildCont
 // The speed follows its command with no dynamics: the thesis's CDOT2 = SPDCTR(ADX, U01, U02)
 // in FEA/FEB and Programs #5-#7 (seed lines 3125, 6496, 6735, 6981). Without a command
 // (no speed guidance), the initial speed is held.
-class DirectSpeed : public Actuator {
+class DirectSpeed : public SpeedPlant {
  public:
   explicit DirectSpeed(double u0) : u0_(u0) {}
+  std::vector<ChannelSpec> CommandsRead() const override { return {SpeedCommand()}; }
+  std::vector<ChannelSpec> SignalsWritten() const override { return SpeedSignals(); }
+  void Connect(const ChannelMap& m) override {
+    cmd_ = m.Command(kSpeedCommand);
+    ConnectSpeed(m);
+  }
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
-    s.speed_set = true;
-    s.speed_u = std::isnan(io.cmd.speed) ? u0_ : io.cmd.speed;
+    SetSpeed(s, std::isnan(io.cmd[cmd_]) ? u0_ : io.cmd[cmd_]);
   }
 
  private:
   double u0_;
+  std::size_t cmd_ = 0;
 };
 
 std::unique_ptr<Actuator> MakeDirectSpeed(const ConfigNode&, const BuildContext& ctx) {

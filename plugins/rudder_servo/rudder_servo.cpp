@@ -12,27 +12,47 @@
 namespace helmsman::rudder {
 
 // dδ/dT = K'g * LIMIT(±e_max, LIMIT(±stops, δc) - δ), δ in degrees, T nondimensional.
+// Channels: reads the command `command` (default rudder_deg, deg), writes the signal
+// `signal` (default rudder_rad, rad), so that two servos can drive two rudders.
+struct Ports {
+  std::string command = "rudder_deg", signal = "rudder_rad";
+  std::size_t cmd = 0, sig = 0;
+  static Ports Read(const ConfigNode& p, bool with_command) {
+    Ports o;
+    if (with_command) o.command = p.Optional<std::string>("command", o.command);
+    o.signal = p.Optional<std::string>("signal", o.signal);
+    return o;
+  }
+};
+
 class RudderServo : public Actuator {
  public:
-  RudderServo(double stops, double emax, double kg_T, double initial)
-      : stops_(stops), emax_(emax), kg_T_(kg_T), initial_(initial) {}
+  RudderServo(double stops, double emax, double kg_T, double initial, Ports ports)
+      : stops_(stops), emax_(emax), kg_T_(kg_T), initial_(initial), io_(std::move(ports)) {}
   std::vector<StateSpec> States() const override { return {{"delta_deg", initial_, "deg"}}; }
+  std::vector<ChannelSpec> CommandsRead() const override { return {{io_.command, "deg", 0.0}}; }
+  std::vector<ChannelSpec> SignalsWritten() const override { return {{io_.signal, "rad", 0.0}}; }
+  void Connect(const ChannelMap& m) override {
+    io_.cmd = m.Command(io_.command);
+    io_.sig = m.Signal(io_.signal);
+  }
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
-    s.rudder_rad = io.x[0] * kDegToRad;  // D2 = DEGRAD(1,1,D2D)
+    s[io_.sig] = io.x[0] * kDegToRad;  // D2 = DEGRAD(1,1,D2D)
   }
   void Derivatives(const ActuatorIO& io, const VesselSignals&, double* dx) const override {
-    const double ds = Limit(-stops_, stops_, io.cmd.rudder_deg);  // DLTS (rudder stops)
+    const double ds = Limit(-stops_, stops_, io.cmd[io_.cmd]);  // DLTS (rudder stops)
     const double de = Limit(-emax_, emax_, ds - io.x[0]);         // DLTBE (pump stroke)
     dx[0] = kg_T_ * de;                                            // KG*DLTBE*LUC
   }
   Columns RecordColumns() const override { return {{"command_limited_deg"}}; }
   void Record(const ActuatorIO& io, double* out) const override {
-    out[0] = Limit(-stops_, stops_, io.cmd.rudder_deg);
+    out[0] = Limit(-stops_, stops_, io.cmd[io_.cmd]);
   }
   double gain_per_T() const { return kg_T_; }
 
  private:
   double stops_, emax_, kg_T_, initial_;
+  Ports io_;
 };
 
 std::unique_ptr<Actuator> MakeServo(const ConfigNode& p, const BuildContext& ctx) {
@@ -51,23 +71,27 @@ std::unique_ptr<Actuator> MakeServo(const ConfigNode& p, const BuildContext& ctx
   const double hull_ft_per_s = ctx.hull->speed_kt() * 1.689;
   const double kg_T = form == "code" ? kg * ctx.time_scale_s : kg * ctx.hull->length_ft() / hull_ft_per_s;
   const double initial = p.Number("initial_deg", 0.0, -90.0, 90.0);
-  return std::make_unique<RudderServo>(stops, emax, kg_T, initial);
+  return std::make_unique<RudderServo>(stops, emax, kg_T, initial, Ports::Read(p, true));
 }
 
 // Program #1 step rudder: δ = angle_rad for T >= at_T (DSL STEP), else 0.
 class RudderStep : public Actuator {
  public:
-  RudderStep(double angle, double at) : angle_(angle), at_(at) {}
+  RudderStep(double angle, double at, Ports ports) : angle_(angle), at_(at), io_(std::move(ports)) {}
+  std::vector<ChannelSpec> SignalsWritten() const override { return {{io_.signal, "rad", 0.0}}; }
+  void Connect(const ChannelMap& m) override { io_.sig = m.Signal(io_.signal); }
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
-    s.rudder_rad = io.T >= at_ ? angle_ : 0.0;
+    s[io_.sig] = io.T >= at_ ? angle_ : 0.0;
   }
 
  private:
   double angle_, at_;
+  Ports io_;
 };
 
 std::unique_ptr<Actuator> MakeStep(const ConfigNode& p, const BuildContext&) {
-  return std::make_unique<RudderStep>(p.Number("angle_rad", 0.2618, -1.6, 1.6), p.Number("at_T", 2.0, -INFINITY, INFINITY));
+  return std::make_unique<RudderStep>(p.Number("angle_rad", 0.2618, -1.6, 1.6), p.Number("at_T", 2.0, -INFINITY, INFINITY),
+                                      Ports::Read(p, false));
 }
 
 // Program #1 ramp rudder: δ = RAMP(start_T)*DELRM*DRC, with IF (D2.GE.cap) D2 = cap.
@@ -75,22 +99,26 @@ std::unique_ptr<Actuator> MakeStep(const ConfigNode& p, const BuildContext&) {
 // integrator stage, as DSL does (digest 2.4: a zero-order hold would change the result).
 class RudderRamp : public Actuator {
  public:
-  RudderRamp(double start, double rate, double cap) : start_(start), rate_(rate), cap_(cap) {}
+  RudderRamp(double start, double rate, double cap, Ports ports)
+      : start_(start), rate_(rate), cap_(cap), io_(std::move(ports)) {}
+  std::vector<ChannelSpec> SignalsWritten() const override { return {{io_.signal, "rad", 0.0}}; }
+  void Connect(const ChannelMap& m) override { io_.sig = m.Signal(io_.signal); }
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
     const double ramp = io.T > start_ ? io.T - start_ : 0.0;  // DSL RAMP(t0)
     double d = ramp * rate_ * kDegToRad;
     if (cap_ >= 0 ? d >= cap_ : d <= cap_) d = cap_;
-    s.rudder_rad = d;
+    s[io_.sig] = d;
   }
 
  private:
   double start_, rate_, cap_;
+  Ports io_;
 };
 
 std::unique_ptr<Actuator> MakeRamp(const ConfigNode& p, const BuildContext&) {
   return std::make_unique<RudderRamp>(p.Number("start_T", 2.0, -INFINITY, INFINITY),
                                       p.Number("rate_deg_per_T", 41.6953, -1e6, 1e6),
-                                      p.Number("cap_rad", 0.2618, -1.6, 1.6));
+                                      p.Number("cap_rad", 0.2618, -1.6, 1.6), Ports::Read(p, false));
 }
 
 void Register(Registry& r) {

@@ -9,26 +9,11 @@
 namespace helmsman::waves {
 
 // ---------------------------------------------------------------------------------------
-// IBM SSP GAUSS: V = (sum_{i=1..12} U_i - 6) * S + AM. Mean 6 and variance 12*(1/12) = 1 of
-// the sum give mean AM and standard deviation S. Values are bounded by |V - AM| <= 6 S.
-double Gauss(Randu& rng, double mean, double sd) {
-  double a = 0.0;
-  for (int i = 0; i < 12; ++i) a += rng.Next();
-  return (a - 6.0) * sd + mean;
-}
+double Gauss(Randu& rng, double mean, double sd) { return random::Gauss12(rng, mean, sd); }
 
 namespace {
 
-// Portable standard normal from mt19937 (Box-Muller, cosine branch only). std::normal_
-// distribution is not used because its algorithm differs between standard libraries, which
-// would break cross-platform determinism of the golden trajectories.
-double StdNormal(std::mt19937& mt) {
-  constexpr double k2to32 = 4294967296.0;
-  constexpr double kTwoPi = 6.283185307179586;  // full precision (not the coded PI)
-  const double u1 = (static_cast<double>(mt()) + 0.5) / k2to32;  // in (0, 1)
-  const double u2 = (static_cast<double>(mt()) + 0.5) / k2to32;
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
-}
+using random::StdNormal;  // helmsman/random.hpp
 
 void Require(bool ok, const std::string& key, const std::string& what) {
   if (!ok) throw std::invalid_argument(key + ": " + what);

@@ -19,6 +19,7 @@
 //     for each RK stage: c = Evaluate(p, s, Ts, CDOT2s, yaw_deg_s);  // pure, const State
 //     EndStep(p, s, dT, WEF_end);              // advances the integrated phase (kIntegrated)
 #pragma once
+#include "helmsman/random.hpp"
 
 #include <cstdint>
 #include <limits>
@@ -42,23 +43,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // With 32-bit two's-complement wrap-around this is x_{k+1} = 65539*x_k mod 2^31.
 // The seed must be odd (seed lines 2268-2270 force it odd); an even seed is rejected by
 // Validate() for the kRanduFaithful noise option.
-class Randu {
- public:
-  explicit Randu(std::uint32_t seed = 1975) : state_(seed & 0x7FFFFFFFu) {}
-  // Advances the generator and returns the new integer state x_{k+1} in [1, 2^31).
-  std::uint32_t NextInt() {
-    state_ = static_cast<std::uint32_t>(
-        (static_cast<std::uint64_t>(state_) * 65539u) & 0x7FFFFFFFu);
-    return state_;
-  }
-  // Advances the generator and returns U = x_{k+1} * 0.4656613e-9 (in [0, 1)).
-  // Computed in double; the IBM 360 single-precision (hex float) rounding is not emulated.
-  double Next() { return static_cast<double>(NextInt()) * 0.4656613e-9; }
-  std::uint32_t state() const { return state_; }
-
- private:
-  std::uint32_t state_;
-};
+using Randu = random::Lcg65539;  // helmsman/random.hpp, the one random-number facility
 
 // IBM SSP GAUSS convention: V = (sum of 12 RANDU uniforms - 6) * sd + mean.
 // AMBIGUOUS: the thesis uses DSL NORMAL(1975, 0.0, WFMA/10.0) (seed line 6918), whose

@@ -5,6 +5,7 @@
 
 #include "helmsman/config.hpp"
 #include "helmsman/plugin.hpp"
+#include "hull_signals.hpp"  // plugins/linear_3dof
 #include "wave_model.hpp"
 
 namespace helmsman::waves {
@@ -20,6 +21,20 @@ struct WaveMemory : RunMemory {
 class WavesForce : public ForceModel {
  public:
   WavesForce(Params p, Coupling c, bool apply) : p_(p), c_(c), apply_(apply) {}
+  // The waves enter the thesis hulls through their rudder coefficients and the surge speed
+  // after the speed integrator (plugins/linear_3dof/hull_signals.hpp).
+  std::vector<ChannelSpec> SignalsWritten() const override {
+    if (!apply_) return {};
+    return {{ThesisHullSignals::kEqY, "rad", 0.0}, {ThesisHullSignals::kEqN, "rad", 0.0},
+            {ThesisHullSignals::kEqX, "rad", 0.0}, {ThesisHullSignals::kSpeedOffset, "u1", 0.0}};
+  }
+  void Connect(const ChannelMap& m) override {
+    if (!apply_) return;
+    wy_ = m.Signal(ThesisHullSignals::kEqY);
+    wn_ = m.Signal(ThesisHullSignals::kEqN);
+    wx_ = m.Signal(ThesisHullSignals::kEqX);
+    off_ = m.Signal(ThesisHullSignals::kSpeedOffset);
+  }
   std::unique_ptr<RunMemory> AllocateMemory() const override {
     auto m = std::make_unique<WaveMemory>();
     m->state = MakeState(p_, 0.0);
@@ -38,10 +53,10 @@ class WavesForce : public ForceModel {
     const Components c = Evaluate(p_, m->state, T, kin.u, kin.psi * 180.0 / kPiCoded);
     if (!apply_) return;  // record only (Program #4 tabulates the waves alone)
     const ShipInputs in = ApplyCoupling(c_, c);
-    s.eq_rudder_Y += in.wy_rad;
-    s.eq_rudder_N += in.wn_rad;
-    s.eq_rudder_X += in.wx_rad;
-    s.speed_offset += in.speed_offset;
+    s[wy_] += in.wy_rad;
+    s[wn_] += in.wn_rad;
+    s[wx_] += in.wx_rad;
+    s[off_] += in.speed_offset;
   }
   void EndStep(double, double dT, const Kinematics& kin, RunMemory* mem) const override {
     auto* m = static_cast<WaveMemory*>(mem);
@@ -58,6 +73,7 @@ class WavesForce : public ForceModel {
  private:
   Params p_;
   Coupling c_;
+  std::size_t wy_ = 0, wn_ = 0, wx_ = 0, off_ = 0;
   bool apply_;
 };
 

@@ -11,3 +11,5 @@ vessels:
     hull: ../../hulls/mariner/mariner.yaml
     initial: {x_L: -2.0, y_L: 0.03, u: 1.5}
     actuators: [{type: constant_speed}]
+monitors:
+  - type: collision_warning      # |ADY| < 25 ft and |ADX| < 1 L (thesis seed 6778, 7037)

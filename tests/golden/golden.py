@@ -182,9 +182,21 @@ def main():
     helmsman = os.path.abspath(a.helmsman)
     tmp = tempfile.mkdtemp(prefix="helmsman_golden_")
     try:
-        jobs = [(case_run, (helmsman, p, tmp)) for p in scenarios()]
-        jobs += [(case_manoeuvre, (helmsman, h, tmp)) for h in hulls()]
-        jobs.append((case_reproduce, (helmsman, tmp)))
+        gold_file = os.path.join(DATA, "golden.json")
+        gold = {}
+        if not a.update:
+            with open(gold_file) as f:
+                gold = json.load(f)
+        # (key, job): in a check, only the cases the golden file holds run (a hull or a
+        # scenario added later is not golden until --update takes it in).
+        jobs = [("run/%s/%s" % (os.path.basename(os.path.dirname(p)), os.path.splitext(os.path.basename(p))[0]),
+                 case_run, (helmsman, p, tmp)) for p in scenarios()]
+        jobs += [("manoeuvre/" + os.path.splitext(os.path.basename(h))[0], case_manoeuvre, (helmsman, h, tmp))
+                 for h in hulls()]
+        jobs.append(("reproduce", case_reproduce, (helmsman, tmp)))
+        if not a.update:
+            jobs = [j for j in jobs if j[0] in gold and (not a.only or a.only in j[0])]
+        jobs = [(fn, args) for _, fn, args in jobs]
         results, failures = {}, []
         with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as ex:
             futs = {ex.submit(fn, *args): args for fn, args in jobs}
@@ -198,7 +210,6 @@ def main():
             print("\n".join(failures))
             print("0 passed, %d failed" % len(failures))
             return 1
-        gold_file = os.path.join(DATA, "golden.json")
         if a.update:
             os.makedirs(DATA, exist_ok=True)
             with open(gold_file + ".tmp", "w") as f:
@@ -206,8 +217,6 @@ def main():
             os.replace(gold_file + ".tmp", gold_file)
             print("golden.py: wrote %d cases to %s" % (len(results), os.path.relpath(gold_file, TOP)))
             return 0
-        with open(gold_file) as f:
-            gold = json.load(f)
         passed, failed = 0, 0
         for k in sorted(gold):
             if a.only and a.only not in k:

@@ -108,6 +108,8 @@ def scenario(name, desc, comment, *, x01=5.0, y02=0.4, x02=0.0, dd=0.2, side=1, 
               "    value: 5.0",
               "    from_T: %.1f" % ref_turn[0],
               "    to_T: %.1f" % ref_turn[1]]
+    L += ["monitors:",
+          "  - type: collision_warning      # |ADY| < 25 ft and |ADX| < 1 L (seed 6778, 7037)"]
     path = os.path.join(OUT, name + ".yaml")
     with open(path, "w") as f:
         f.write("\n".join(L) + "\n")

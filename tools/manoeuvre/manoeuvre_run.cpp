@@ -136,7 +136,7 @@ std::string ScenarioYaml(const HullInfo& h, const std::string& type, double dt_T
     << VesselYaml(h);
   if (type == "pull_out")
     y << "  - name: ship_other\n    hull: \"" << h.path << "\"\n    initial: {x_L: 0.0, y_L: 20.0, psi_deg: 0.0, u: " << h.u0
-      << "}\n    actuators:\n      - type: rudder_servo\ncollision_warning: {enabled: false}\n";
+      << "}\n    actuators:\n      - type: rudder_servo\n";
   y << "guidance:\n" << g.str();
   return y.str();
 }

@@ -9,6 +9,7 @@
 //    v positive to starboard.
 //  * forces and moments in the SNAME prime system (the hull data file states it).
 #pragma once
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -38,23 +39,70 @@ struct Kinematics {
   double u = 0, v = 0, r = 0;    // effective surge speed, sway speed, yaw rate (1/T)
 };
 
-// Commands held between guidance samples (and changed by scripted events).
-struct Commands {
-  double rudder_deg = 0;                                       // rudder command, deg
-  double speed = std::numeric_limits<double>::quiet_NaN();     // speed demand, units of u1
+// The position of vessel b relative to vessel a in a's heading axes (earth-frame separation
+// rotated by a's heading): `ahead` along a's centreline (forward positive), `starboard`
+// across it. The one rotation every component uses (the thesis calls it TRANS, with ADX and
+// ADY for ahead and starboard).
+struct RelativePosition {
+  double ahead = 0, starboard = 0;  // in the scenario's length unit
+};
+inline RelativePosition Relative(const Kinematics& a, const Kinematics& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double c = std::cos(a.psi), s = std::sin(a.psi);
+  return {dx * c + dy * s, -dx * s + dy * c};
+}
+
+// A named channel a component reads or writes: a command (held between guidance samples,
+// written by guidance laws, scripted events and the scenario's `commands:`), or a signal
+// (computed at every derivative evaluation by one actuator or force model, read by the hull
+// and by other actuators). Declared like StateSpec; the Scenario builds one layout per
+// vessel from the declarations, and each component resolves its names to slots once, in
+// Connect(), so the hot loop indexes arrays and compares no string.
+struct ChannelSpec {
+  std::string name;   // e.g. "rudder_deg", "port_rudder.angle_deg", "propeller_rps"
+  std::string unit;   // e.g. "deg", "u1", "rps", "1" (documentation and `helmsman check`)
+  double initial = 0; // commands: the value until something writes it (NaN = unset);
+                      // signals: the value every evaluation starts from
+  bool required = false;  // a read that must be connected: a signal some component writes,
+                          // or a command some guidance law, event or `commands:` entry sets
 };
 
-// Signals of one vessel during one derivative evaluation, filled in this order:
-// actuators (Outputs), force models, interaction models; then the hull reads them.
+// The slots of one vessel's channels, handed to Connect() once the layout is built.
+// Command(), Signal() throw InternalError for a name the component did not declare.
+class ChannelMap {
+ public:
+  virtual ~ChannelMap() = default;
+  virtual std::size_t Command(const std::string& name) const = 0;
+  virtual std::size_t Signal(const std::string& name) const = 0;
+  virtual bool HasCommand(const std::string& name) const = 0;
+  virtual bool HasSignal(const std::string& name) const = 0;
+};
+
+// A command a component writes or reads, named by its configuration (with the component's
+// default name): declared with Spec(), resolved once with Connect().
+struct CommandPort {
+  std::string name, unit;
+  std::size_t slot = 0;
+  ChannelSpec Spec(double initial = 0.0) const { return {name, unit, initial}; }
+  void Connect(const ChannelMap& m) { slot = m.Command(name); }
+};
+
+// The commands of one vessel, by slot.
+struct Commands {
+  std::vector<double> v;
+  double& operator[](std::size_t i) { return v[i]; }
+  double operator[](std::size_t i) const { return v[i]; }
+};
+
+// Signals of one vessel during one derivative evaluation: the external generalised forces
+// (sums; in the hull's force units, Hull::force_unit_N / moment_unit_Nm) and the named
+// signal slots. Filled in this order: actuators (Outputs), force models, interaction
+// models; then the hull reads them.
 struct VesselSignals {
-  double rudder_rad = 0;          // rudder angle delta fed to the hull
-  bool speed_set = false;         // a propulsion plant sets the surge speed...
-  double speed_u = 0;             // ...to this value (units of u1)
-  double speed_offset = 0;        // added to the surge speed (e.g. waves after the integrator)
-  double X = 0, Y = 0, N = 0;     // external forces/moment, prime units
-  // Rudder-equivalent inputs (rad): the hull multiplies them by its own X/Y/N rudder
-  // coefficients (the thesis's waves enter this way: IF12 = KA1*D2 + KA1*WY).
-  double eq_rudder_X = 0, eq_rudder_Y = 0, eq_rudder_N = 0;
+  double X = 0, Y = 0, N = 0, K = 0;  // surge and sway force, yaw and roll moment
+  std::vector<double> v;              // named signals, by slot
+  double& operator[](std::size_t i) { return v[i]; }
+  double operator[](std::size_t i) const { return v[i]; }
 };
 
 // Extra recorded columns of a component: names, and values written by Record().
@@ -72,10 +120,24 @@ class Hull {
   // dx/dT of the hull states, given the signals of this evaluation.
   virtual void Derivatives(double T, const double* x, const VesselSignals& s,
                            double* dxdT) const = 0;
-  // The surge speed the rest of the world sees (the propulsion plant may set it).
-  double EffectiveSpeed(const double* x, const VesselSignals& s) const {
-    return (s.speed_set ? s.speed_u : x[3]) + s.speed_offset;
+  // The signals the hull reads (e.g. a rudder angle), and their slots (once, at load).
+  virtual std::vector<ChannelSpec> SignalsRead() const { return {}; }
+  virtual void Connect(const ChannelMap& m) { (void)m; }
+  // The surge speed the rest of the world sees (units of u1); a hull may let a signal set
+  // it (the thesis's propulsion shortcut, plugins/linear_3dof).
+  virtual double EffectiveSpeed(const double* x, const VesselSignals& s) const {
+    (void)s;
+    return x[3];
   }
+  // Extra recorded columns <vessel>.<name> (e.g. the rudder angle the hull sees).
+  virtual Columns RecordColumns() const { return {}; }
+  virtual void Record(const double* x, const VesselSignals& s, double* out) const {
+    (void)x; (void)s; (void)out;
+  }
+  // The units of VesselSignals::X, Y, K (force) and N, K (moment) for this hull, in SI.
+  // Interaction models and force models that compute in SI divide by them.
+  double force_unit_N() const { return force_unit_N_; }
+  double moment_unit_Nm() const { return moment_unit_Nm_; }
   const HullGeometry& geometry() const { return geometry_; }
   double length_ft() const { return length_ft_; }
   double speed_kt() const { return speed_kt_; }
@@ -84,6 +146,7 @@ class Hull {
  protected:
   HullGeometry geometry_;
   double length_ft_ = 0, speed_kt_ = 0, time_scale_s_ = 0;
+  double force_unit_N_ = 1, moment_unit_Nm_ = 1;
 };
 
 // What a hull model's factory receives: its data file (the hull YAML, opened at
@@ -109,8 +172,14 @@ class Actuator {
  public:
   virtual ~Actuator() = default;
   virtual std::vector<StateSpec> States() const { return {}; }
+  // Channels: the commands it reads, the signals it writes and those it reads (written by
+  // an actuator listed before it); resolved to slots in Connect().
+  virtual std::vector<ChannelSpec> CommandsRead() const { return {}; }
+  virtual std::vector<ChannelSpec> SignalsWritten() const { return {}; }
+  virtual std::vector<ChannelSpec> SignalsRead() const { return {}; }
+  virtual void Connect(const ChannelMap& m) { (void)m; }
   virtual std::unique_ptr<RunMemory> AllocateMemory() const { return nullptr; }
-  // Writes the actuator's outputs (rudder_rad, speed_set/speed_u) into `s`.
+  // Writes the actuator's outputs (its signals, forces) into `s`.
   // io.kin is not yet valid here (the speed may depend on this very output).
   virtual void Outputs(const ActuatorIO& io, VesselSignals& s) const = 0;
   // dx/dT of the actuator's own states.
@@ -129,12 +198,14 @@ class Actuator {
 class ForceModel {
  public:
   virtual ~ForceModel() = default;
+  virtual std::vector<ChannelSpec> SignalsWritten() const { return {}; }
+  virtual void Connect(const ChannelMap& m) { (void)m; }
   virtual std::unique_ptr<RunMemory> AllocateMemory() const { return nullptr; }
   // Once per integration step, before it (e.g. draw a random number held over the step).
   virtual void BeginStep(double T, const Kinematics& kin, RunMemory* m) const {
     (void)T; (void)kin; (void)m;
   }
-  // Adds this model's forces to `s`. kin.u excludes s.speed_offset.
+  // Adds this model's forces to `s`. kin.u excludes any speed offset the model adds itself.
   virtual void Apply(double T, const Kinematics& kin, const RunMemory* m,
                      VesselSignals& s) const = 0;
   // Once after each step of length dT.
@@ -170,7 +241,8 @@ struct WorldView {
   double T = 0;
   std::vector<VesselInfo> vessels;
   std::vector<std::string> names;
-  std::vector<double> rudder_deg;
+  std::vector<const Commands*> commands;      // every vessel's commands this evaluation
+  std::vector<const VesselSignals*> signals;  // every vessel's signals this evaluation
 };
 
 // Sensor: measurements taken by one vessel (e.g. range and bearing to another).
@@ -193,6 +265,10 @@ struct GuidanceContext {
 class GuidanceLaw {
  public:
   virtual ~GuidanceLaw() = default;
+  // The commands of the controlled vessel it writes (by name: a law driving two rudders
+  // is told their names in its configuration), resolved to slots in Connect().
+  virtual std::vector<ChannelSpec> CommandsWritten() const = 0;
+  virtual void Connect(const ChannelMap& m) { (void)m; }
   virtual std::unique_ptr<RunMemory> AllocateMemory() const { return nullptr; }
   // The sampled part: runs once every sample period (at T = k * period), may change the
   // per-run memory (gain-schedule counters...) and the held commands.
@@ -224,8 +300,26 @@ class GuidanceLaw {
 class Event {
  public:
   virtual ~Event() = default;
+  // The commands of its vessel it writes, resolved to slots in Connect().
+  virtual std::vector<ChannelSpec> CommandsWritten() const = 0;
+  virtual void Connect(const ChannelMap& m) { (void)m; }
   virtual void Apply(double T, std::vector<Commands>& cmds) const = 0;
   virtual std::string Describe() const = 0;  // for summary.json
+};
+
+// ---------------------------------------------------------------------------------------
+// Monitor: a per-step check of the world (e.g. a collision warning) that records events
+// in summary.json; it changes nothing.
+struct MonitorEvent {
+  double T;
+  std::string what;
+};
+class Monitor {
+ public:
+  virtual ~Monitor() = default;
+  virtual std::unique_ptr<RunMemory> AllocateMemory() const { return nullptr; }
+  // Once per step, at T_k, after the outputs and the measurements.
+  virtual void Check(const WorldView& w, RunMemory* m, std::vector<MonitorEvent>& events) const = 0;
 };
 
 // Recorder: receives the recorded rows.

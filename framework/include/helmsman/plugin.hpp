@@ -24,7 +24,7 @@
 #include "helmsman/model.hpp"
 #include "helmsman/optim.hpp"
 
-#define HELMSMAN_PLUGIN_ABI_VERSION 2
+#define HELMSMAN_PLUGIN_ABI_VERSION 3  // 3: declared command and signal channels
 
 #define HELMSMAN_STR2(x) #x
 #define HELMSMAN_STR(x) HELMSMAN_STR2(x)
@@ -49,6 +49,8 @@ struct BuildContext {
   double time_scale_s = 0;      // LUC: seconds per unit (scenario) T
   double length_ft = 0;         // the scenario's length unit (first vessel's L), ft
   double initial_u = 1.0;       // the vessel's initial surge speed (units of u1)
+  double dt_T = 0;              // the integration step (scenario T); models whose inputs
+                                // change between evaluation times check themselves against it
 };
 
 template <class T>
@@ -64,6 +66,7 @@ template <> inline const char* InterfaceName<InteractionModel>() { return "Inter
 template <> inline const char* InterfaceName<Sensor>() { return "Sensor"; }
 template <> inline const char* InterfaceName<GuidanceLaw>() { return "GuidanceLaw"; }
 template <> inline const char* InterfaceName<Event>() { return "Event"; }
+template <> inline const char* InterfaceName<Monitor>() { return "Monitor"; }
 template <> inline const char* InterfaceName<Optimizer>() { return "Optimizer"; }
 
 // Registry keyed by (interface, type name); the type name is the `type:` of the YAML.

@@ -36,6 +36,16 @@ struct SensorSlot {
   std::size_t channel_offset = 0;     // into the vessel's measurement vector
 };
 
+// The channels of one vessel, built at load from the components' declarations.
+struct ChannelLayout {
+  std::vector<ChannelSpec> commands;       // initial = the value until something sets it
+  std::vector<ChannelSpec> signals;        // initial = the value each evaluation starts from
+  std::vector<std::string> signal_writer;  // the component writing each signal ("" = none)
+  std::vector<std::string> command_readers;  // the components reading each command
+  std::size_t CommandIndex(const std::string& name) const;  // npos if absent
+  std::size_t SignalIndex(const std::string& name) const;   // npos if absent
+};
+
 struct Vessel {
   std::string name;
   std::string hull_file;
@@ -46,7 +56,10 @@ struct Vessel {
   std::vector<ForceSlot> forces;
   std::vector<SensorSlot> sensors;
   std::vector<std::string> channels;  // all sensor channel names, "<sensor>.<channel>"
-  Commands initial_commands;
+  ChannelLayout layout;               // command and signal channels
+  Commands initial_commands;          // the `commands:` values, else the declared initials
+  VesselSignals signal_defaults;      // what every evaluation starts from
+  std::vector<std::size_t> recorded_signals;  // signals with a writer: <vessel>.sig.<name>
   // This hull's own scales against the scenario's (the first vessel's): time_ratio =
   // (L/u1 of the scenario) / (L/u1 of this hull), length_ratio = L / L of the scenario.
   double time_ratio = 1.0, length_ratio = 1.0;
@@ -70,14 +83,12 @@ struct GuidanceSlot {
 struct EventSlot {
   std::string type;
   std::unique_ptr<Event> model;
+  std::size_t vessel = 0;
 };
 
-// The thesis's collision message: |ADY| < 0.04744 L (25 ft) and |ADX| < 1.0 L, checked once
-// per step between the first vessel and every other (seed lines 6778, 7037).
-struct CollisionWarning {
-  bool enabled = true;
-  double ady_L = 0.04744;
-  double adx_L = 1.0;
+struct MonitorSlot {
+  std::string id, type;
+  std::unique_ptr<Monitor> model;
 };
 
 struct IntegratorConfig {
@@ -106,7 +117,7 @@ class Scenario {
   const std::vector<GuidanceSlot>& guidance() const { return guidance_; }
   const std::vector<EventSlot>& events() const { return events_; }
   const IntegratorConfig& integrator() const { return integrator_; }
-  const CollisionWarning& collision_warning() const { return collision_; }
+  const std::vector<MonitorSlot>& monitors() const { return monitors_; }
   double time_scale_s() const { return time_scale_s_; }
   // The scenario's length unit in feet: every position (x_L, y_L, ADX, ADY) is in it.
   double length_ft() const { return length_ft_; }
@@ -124,7 +135,7 @@ class Scenario {
   std::vector<GuidanceSlot> guidance_;
   std::vector<EventSlot> events_;
   IntegratorConfig integrator_;
-  CollisionWarning collision_;
+  std::vector<MonitorSlot> monitors_;
   double time_scale_s_ = 1.0;
   double length_ft_ = 1.0;
   bool has_continuous_guidance_ = false;
@@ -156,6 +167,8 @@ class ScenarioData {
   std::vector<std::vector<std::unique_ptr<RunMemory>>> actuator_memory;  // [vessel][actuator]
   std::vector<std::vector<std::unique_ptr<RunMemory>>> force_memory;     // [vessel][force]
   std::vector<std::unique_ptr<RunMemory>> guidance_memory;
+  std::vector<std::unique_ptr<RunMemory>> monitor_memory;
+  std::vector<Kinematics> kin_before_forces;   // per vessel: the motion force models see
 
   // Evaluates every component at (T, x) and writes dx/dT. Fills signals/kin/cmd.
   void Derivatives(double T, const std::vector<double>& x, std::vector<double>& dxdT);

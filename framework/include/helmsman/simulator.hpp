@@ -30,10 +30,7 @@ class Stepper {
 std::unique_ptr<Stepper> MakeStepper(const std::string& name);
 std::vector<std::string> KnownSteppers();
 
-struct RecordedEvent {
-  double T;
-  std::string what;
-};
+using RecordedEvent = MonitorEvent;
 
 struct RunResult {
   long steps = 0;

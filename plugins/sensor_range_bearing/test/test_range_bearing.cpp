@@ -156,7 +156,6 @@ struct RangeBearingPlugin : ::testing::Test {
     helmsman::WorldView w;
     w.vessels = {helmsman::VesselInfo{a, ka}, helmsman::VesselInfo{&hullB, kb}};
     w.names = {"A", "B"};
-    w.rudder_deg = {0, 0};
     return w;
   }
 };

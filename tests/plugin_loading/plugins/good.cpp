@@ -9,10 +9,13 @@ namespace {
 class FixedRudder : public helmsman::Actuator {
  public:
   explicit FixedRudder(double rad) : rad_(rad) {}
-  void Outputs(const helmsman::ActuatorIO&, helmsman::VesselSignals& s) const override { s.rudder_rad = rad_; }
+  std::vector<helmsman::ChannelSpec> SignalsWritten() const override { return {{"rudder_rad", "rad", 0.0}}; }
+  void Connect(const helmsman::ChannelMap& m) override { slot_ = m.Signal("rudder_rad"); }
+  void Outputs(const helmsman::ActuatorIO&, helmsman::VesselSignals& s) const override { s[slot_] = rad_; }
 
  private:
   double rad_;
+  std::size_t slot_ = 0;
 };
 
 std::unique_ptr<helmsman::Actuator> MakeFixedRudder(const helmsman::ConfigNode& p, const helmsman::BuildContext&) {

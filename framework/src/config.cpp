@@ -185,6 +185,19 @@ void ConfigNode::MarkUsed(const std::string& key) const {
   if (shared_) shared_->used[path_].insert(key);
 }
 
+void ConfigNode::MarkAllUsed() const {
+  if (node_.IsMap()) {
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      MarkUsed(k);
+      ConfigNode(it->second, shared_, ChildPath(k)).MarkAllUsed();
+    }
+  } else if (node_.IsSequence()) {
+    for (std::size_t i = 0; i < node_.size(); ++i)
+      ConfigNode(node_[i], shared_, path_ + "[" + std::to_string(i) + "]").MarkAllUsed();
+  }
+}
+
 bool ConfigNode::Has(const std::string& key) const {
   MarkUsed(key);
   if (!node_.IsMap()) return false;

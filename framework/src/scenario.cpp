@@ -17,6 +17,7 @@ struct ScenarioLoader {
   // The YAML nodes of the components, for errors found when the channels are connected.
   struct VesselNodes {
     std::vector<ConfigNode> actuators, forces;
+    ConfigNode hull_root;  // the hull file
   };
   std::vector<VesselNodes> nodes;
   std::vector<ConfigNode> guidance_nodes, event_nodes;
@@ -25,26 +26,55 @@ struct ScenarioLoader {
     return c.Optional<std::string>("id", type);
   }
 
+  // The hull file: its model type, its reference length and speed (in SI or in the thesis's
+  // feet and knots, helmsman/units.hpp), an optional URDF, and the sections its model and
+  // the vessel's components read. Its unused keys are reported once the vessel's components
+  // have read theirs (CheckHullKeys).
   std::unique_ptr<Hull> LoadHull(const std::string& hull_file, std::string& type_out,
-                                 const std::vector<std::string>& hull_set) {
+                                 const std::vector<std::string>& hull_set, ConfigNode& root_out) {
     ConfigNode h = ConfigNode::LoadFile(hull_file, hull_set);
+    root_out = h;
     h.Optional<std::string>("name", "");
     h.Optional<std::string>("description", "");
     type_out = h.Require<std::string>("model");
     const auto& factory = reg.GetHull(type_out, h.Child("model"));
     ConfigNode norm = h.Child("normalisation");
     norm.Optional<std::string>("convention", "");
-    HullContext ctx{&h, LoadHullGeometry(h.Path("geometry")),
-                    norm.Number("length_ft", 1e-6, INFINITY), norm.Number("speed_kt", 1e-6, INFINITY),
-                    norm.Number("time_scale_s", 1e-9, INFINITY)};
-    if (std::fabs(ctx.geometry.length_ft - ctx.length_ft) > 1e-9 * ctx.length_ft) {
-      norm.Child("length_ft").Fail("length_ft " + std::to_string(ctx.length_ft) +
-                                       " differs from the URDF's helmsman:particulars length_ft " +
-                                       std::to_string(ctx.geometry.length_ft),
-                                   "make them equal");
+    const bool si = norm.Has("length_m") || norm.Has("speed_m_s");
+    double length_ft, speed_kt, time_scale_s;
+    if (si) {
+      for (const char* k : {"length_ft", "speed_kt"})
+        if (norm.Has(k)) norm.Child(k).Fail("give the reference length and speed in SI or in feet and knots", "not both");
+      const double L = norm.Number("length_m", 1e-6, INFINITY), U = norm.Number("speed_m_s", 1e-6, INFINITY);
+      length_ft = L * kFtPerM;
+      speed_kt = U / kMpsPerKt;
+      time_scale_s = L / U;
+      if (norm.Has("time_scale_s")) {
+        const double given = norm.Number("time_scale_s", 1e-9, INFINITY);
+        if (std::fabs(given - time_scale_s) > 1e-6 * time_scale_s)
+          norm.Child("time_scale_s").Fail("time_scale_s " + FormatNumber(given, 10) + " differs from L/u1 = " +
+                                              FormatNumber(time_scale_s, 10) + " s",
+                                          "omit it (it follows from length_m and speed_m_s) or make them agree");
+      }
+    } else {
+      length_ft = norm.Number("length_ft", 1e-6, INFINITY);
+      speed_kt = norm.Number("speed_kt", 1e-6, INFINITY);
+      time_scale_s = norm.Number("time_scale_s", 1e-9, INFINITY);
     }
+    HullGeometry geometry;
+    if (h.Has("geometry")) {
+      geometry = LoadHullGeometry(h.Path("geometry"));
+      if (std::fabs(geometry.length_ft - length_ft) > 1e-9 * length_ft) {
+        norm.Child(si ? "length_m" : "length_ft")
+            .Fail("the length " + std::to_string(length_ft) + " ft differs from the URDF's helmsman:particulars length_ft " +
+                      std::to_string(geometry.length_ft),
+                  "make them equal");
+      }
+    } else {
+      geometry.length_ft = length_ft;  // no URDF: no frames, no rudder joint
+    }
+    HullContext ctx{&h, geometry, length_ft, speed_kt, time_scale_s};
     auto hull = factory(ctx);
-    h.CheckAllKeysUsed();
     auto specs = hull->States();
     static const char* kFirst[] = {"x_L", "y_L", "psi_rad", "u", "v", "r"};
     for (int i = 0; i < 6; ++i) {
@@ -64,6 +94,7 @@ struct ScenarioLoader {
     c.length_ft = s.length_ft_;
     c.dt_T = s.integrator_.dt_T;
     if (v) c.initial_u = v->hull_states.specs[3].initial;
+    if (v) c.hull_data = &nodes[index].hull_root;
     return c;
   }
 
@@ -86,7 +117,7 @@ struct ScenarioLoader {
     // this vessel only (coefficient studies, e.g. the thesis's KC1 = 0.00005, seed line 1681).
     std::vector<std::string> hull_set;
     for (const auto& item : vn.OptionalChild("hull_set").Items()) hull_set.push_back(item.As<std::string>());
-    v.hull = LoadHull(v.hull_file, v.hull_type, hull_set);
+    v.hull = LoadHull(v.hull_file, v.hull_type, hull_set, nodes[index].hull_root);
     ConfigNode init = vn.OptionalChild("initial");
     auto specs = v.hull->States();
     specs[0].initial = init.Optional<double>("x_L", 0.0);
@@ -101,7 +132,22 @@ struct ScenarioLoader {
   void LoadComponents(const ConfigNode& vn, std::size_t index) {
     Vessel& v = s.vessels_[index];
     BuildContext ctx = Ctx(&v, index);
-    for (const auto& a : vn.OptionalChild("actuators").Items()) {
+    // The actuators: the scenario's, else the hull file's default `equipment.actuators` (a
+    // ship type that comes with its steering gear and propeller).
+    ConfigNode eq = nodes[index].hull_root.OptionalChild("equipment");
+    std::vector<ConfigNode> act_nodes;
+    if (vn.Has("actuators")) {
+      act_nodes = vn.Child("actuators").Items();
+      eq.OptionalChild("actuators").MarkAllUsed();
+    } else {
+      act_nodes = eq.OptionalChild("actuators").Items();
+    }
+    ConfigNode ap = eq.OptionalChild("approach_command");
+    if (!ap.IsNull()) {
+      v.approach_command = ap.Require<std::string>("name");
+      v.approach_guess = ap.Number("guess", -1e9, 1e9);
+    }
+    for (const auto& a : act_nodes) {
       ActuatorSlot slot;
       slot.type = a.Require<std::string>("type");
       slot.id = IdOf(a, slot.type);
@@ -223,6 +269,8 @@ struct ScenarioLoader {
       t.Child(t.Has("t_end_s") ? "t_end_s" : "t_end_T").Fail(what, allowed);
     }
     for (std::size_t i = 0; i < vnodes.size(); ++i) LoadComponents(vnodes[i], i);
+    // every key of every hull file has now been read by the hull model or a component
+    for (auto& n : nodes) n.hull_root.CheckAllKeysUsed();
     // interactions
     // Either one pair (reference, other) or `pairs: all`: every pair i < j of the scenario,
     // with the earlier vessel as the pair's reference.
@@ -311,6 +359,25 @@ struct ScenarioLoader {
       for (auto& a : v.actuators) add(a.states, v.name + "." + a.id + ".");
     }
     s.state_size_ = off;
+    // initial_states: {<state name without the vessel prefix>: value}, for any state of the
+    // vessel (a hull's roll angle phi_rad, an actuator's steering_machine.delta_deg, ...).
+    for (std::size_t i = 0; i < vnodes.size(); ++i) {
+      ConfigNode is = vnodes[i].OptionalChild("initial_states");
+      if (!is.IsNull() && !is.IsMap()) is.Fail("must be a map of state names to values", "e.g. {phi_rad: 0.05}");
+      const std::string prefix = s.vessels_[i].name + ".";
+      for (const auto& key : is.Keys()) {
+        std::size_t k = s.state_names_.size();
+        std::string known;
+        for (std::size_t j = 0; j < s.state_names_.size(); ++j) {
+          if (s.state_names_[j].compare(0, prefix.size(), prefix) != 0) continue;
+          known += (known.empty() ? "" : ", ") + s.state_names_[j].substr(prefix.size());
+          if (s.state_names_[j] == prefix + key) k = j;
+        }
+        if (k == s.state_names_.size())
+          is.Child(key).Fail("vessel '" + s.vessels_[i].name + "' has no state '" + key + "'", "its states: " + known);
+        s.initial_state_[k] = is.Number(key);
+      }
+    }
     root.CheckAllKeysUsed();
   }
 
@@ -409,6 +476,10 @@ struct ScenarioLoader {
         L.command_readers[k] += (L.command_readers[k].empty() ? "" : ", ") + ("actuator '" + slot.id + "'");
       }
     }
+    if (!v.approach_command.empty() && L.CommandIndex(v.approach_command) == std::string::npos)
+      nodes[vi].hull_root.Child("equipment").Child("approach_command").Child("name").Fail(
+          "no component of " + where_v + " reads a command '" + v.approach_command + "'",
+          "commands read on " + v.name + ": " + Names(L.commands));
     std::vector<char> written(L.commands.size(), 0);
     auto check_written = [&](const std::vector<ChannelSpec>& specs, const std::string& who, const ConfigNode& node) {
       for (const auto& c : specs) {

@@ -81,6 +81,9 @@ class ConfigNode {
                                 const std::string& allowed) const;
   // Rejects keys of this map that no reader asked for (now, not at the end).
   void RejectUnknownKeys() const;
+  // Marks every key of this subtree as read (a section deliberately not used, e.g. the
+  // hull's default equipment when the scenario gives its own).
+  void MarkAllUsed() const;
   // Walks the whole tree from the root and reports every unused key at once.
   void CheckAllKeysUsed() const;
 

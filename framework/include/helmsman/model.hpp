@@ -2,12 +2,15 @@
 // (const methods only); everything that changes during a run lives in per-run memory
 // (RunMemory) or in the state vector owned by ScenarioData.
 //
-// Conventions (the thesis's, Uhrin 1976, chapter II):
+// Conventions (helmsman/units.hpp states the unit convention once):
 //  * time T is nondimensional, T = t u1 / L; lengths are in ship lengths L;
 //    speeds in units of u1 (u = 1 is 15 kt for the Mariner); r = dpsi/dT.
 //  * earth frame: x north, y east; psi clockwise from north (positive = starboard turn);
-//    v positive to starboard.
-//  * forces and moments in the SNAME prime system (the hull data file states it).
+//    v positive to starboard; rudder angles in the SNAME sense (positive = trailing edge to
+//    port = turns the ship to port); plugins whose published equations use the other sign
+//    convert at their boundary and say so.
+//  * external forces and moments (VesselSignals X, Y, N, K) in the hull's own units,
+//    Hull::force_unit_N() / moment_unit_Nm() (the thesis hulls: the SNAME prime system).
 #pragma once
 #include <cmath>
 #include <limits>
@@ -141,6 +144,8 @@ class Hull {
   const HullGeometry& geometry() const { return geometry_; }
   double length_ft() const { return length_ft_; }
   double speed_kt() const { return speed_kt_; }
+  double length_m() const { return length_ft_ * 0.3048; }            // L in metres
+  double speed_m_s() const { return speed_kt_ * (1852.0 / 3600.0); }  // u1 in m/s
   double time_scale_s() const { return time_scale_s_; }  // L/u1 in seconds (LUC)
 
  protected:

@@ -49,6 +49,7 @@ struct BuildContext {
   double time_scale_s = 0;      // LUC: seconds per unit (scenario) T
   double length_ft = 0;         // the scenario's length unit (first vessel's L), ft
   double initial_u = 1.0;       // the vessel's initial surge speed (units of u1)
+  const ConfigNode* hull_data = nullptr;  // the vessel's hull file (component data sections)
   double dt_T = 0;              // the integration step (scenario T); models whose inputs
                                 // change between evaluation times check themselves against it
 };

@@ -60,6 +60,10 @@ struct Vessel {
   Commands initial_commands;          // the `commands:` values, else the declared initials
   VesselSignals signal_defaults;      // what every evaluation starts from
   std::vector<std::size_t> recorded_signals;  // signals with a writer: <vessel>.sig.<name>
+  // The hull file's `equipment.approach_command`: the command that sets the approach speed
+  // (e.g. propeller_rps), with a starting guess for tools that trim it ("" if none).
+  std::string approach_command;
+  double approach_guess = 0;
   // This hull's own scales against the scenario's (the first vessel's): time_ratio =
   // (L/u1 of the scenario) / (L/u1 of this hull), length_ratio = L / L of the scenario.
   double time_ratio = 1.0, length_ratio = 1.0;

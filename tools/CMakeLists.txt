@@ -31,7 +31,7 @@ if(HELMSMAN_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeL
   add_subdirectory(bench)
 endif()
 # Standard manoeuvres: metrics, IMO check, helmsman manoeuvre (tools/manoeuvre/README.md).
-add_library(helmsman_manoeuvre STATIC manoeuvre/manoeuvre_metrics.cpp manoeuvre/manoeuvre_run.cpp)
+add_library(helmsman_manoeuvre STATIC manoeuvre/manoeuvre_metrics.cpp manoeuvre/manoeuvre_run.cpp manoeuvre/approach.cpp)
 target_include_directories(helmsman_manoeuvre PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/manoeuvre)
 target_link_libraries(helmsman_manoeuvre PUBLIC helmsman_core Boost::filesystem)
 target_sources(helmsman PRIVATE manoeuvre/manoeuvre_cmd.cpp)

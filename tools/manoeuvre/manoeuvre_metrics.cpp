@@ -41,7 +41,13 @@ Track FromColumns(const std::vector<std::string>& cols, const std::vector<std::v
   const long cT = col("T", true), cts = col("t_s", false);
   const long cx = col(pre + "x_L", true), cy = col(pre + "y_L", true), cp = col(pre + "psi_deg", true);
   const long cu = col(pre + "u", true), cv = col(pre + "v", true), cr = col(pre + "r", true);
-  const long cd = col(pre + "rudder_deg", false), cc = col(pre + "cmd.rudder_deg", false);
+  long cd = col(pre + "rudder_deg", false);
+  const long cc = col(pre + "cmd.rudder_deg", false);
+  if (cd < 0)  // a hull that does not record its rudder: the first steering gear's angle
+    for (std::size_t i = 0; i < cols.size() && cd < 0; ++i)
+      if (cols[i].compare(0, pre.size(), pre) == 0 && cols[i].size() > 10 &&
+          cols[i].compare(cols[i].size() - 10, 10, ".delta_deg") == 0)
+        cd = static_cast<long>(i);
   Track t;
   for (const auto& row : rows) {
     auto get = [&](long c) { return c < 0 ? 0.0 : row[static_cast<std::size_t>(c)]; };

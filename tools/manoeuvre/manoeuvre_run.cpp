@@ -39,12 +39,26 @@ std::string Fmt(double v, int prec = 3) {
   return os.str();
 }
 
-std::string VesselYaml(const HullInfo& h) {
+// One vessel of the hull at the steady approach: its equipment (or a rudder servo), the
+// approach command held, and every state at rest (initial_states).
+std::string OneVessel(const HullInfo& h, const std::string& name, double y_L) {
   std::ostringstream y;
-  y << "vessels:\n  - name: ship\n    hull: \"" << h.path << "\"\n    initial: {x_L: 0.0, y_L: 0.0, psi_deg: 0.0, u: "
-    << std::setprecision(12) << h.u0 << "}\n    actuators:\n      - type: rudder_servo   # stops and rate from the hull URDF\n";
+  y << std::setprecision(17);
+  y << "  - name: " << name << "\n    hull: \"" << h.path << "\"\n    initial: {x_L: 0.0, y_L: " << y_L
+    << ", psi_deg: 0.0, u: " << h.approach.u << "}\n";
+  if (!h.equipped) y << "    actuators:\n      - type: rudder_servo   # stops and rate from the hull URDF\n";
+  if (!h.approach.command.empty())
+    y << "    commands: {" << h.approach.command << ": " << h.approach.command_value << "}   # held through the manoeuvre\n";
+  if (!h.approach.states.empty()) {
+    y << "    initial_states: {";
+    for (std::size_t i = 0; i < h.approach.states.size(); ++i)
+      y << (i ? ", " : "") << h.approach.states[i].first << ": " << h.approach.states[i].second;
+    y << "}   # the steady approach\n";
+  }
   return y.str();
 }
+
+std::string VesselYaml(const HullInfo& h) { return "vessels:\n" + OneVessel(h, "ship", 0.0); }
 
 }  // namespace
 
@@ -53,8 +67,9 @@ const std::vector<std::string>& ManoeuvreTypes() {
   return t;
 }
 
-HullInfo ProbeHull(PluginHost& host, const std::string& hull_yaml) {
+HullInfo ProbeHull(PluginHost& host, const std::string& hull_yaml, bool trim, double command_value) {
   HullInfo h;
+  h.approach_mode = trim ? "trimmed" : "zero_rudder";
   h.path = fs::absolute(hull_yaml).lexically_normal().string();
   if (!fs::is_regular_file(h.path))
     throw ConfigError(hull_yaml + ": error: cannot read the hull file; give a hull YAML such as "
@@ -71,8 +86,23 @@ HullInfo ProbeHull(PluginHost& host, const std::string& hull_yaml) {
     }
   } guard{tmp};
   const std::string probe = (tmp / "hull_probe.yaml").string();
-  WriteFileAtomic(probe, "scenario: hull_probe\ntime: {integrator: rk4, dt_T: 0.1, t_end_T: 0.1}\n" + VesselYaml(h));
+  // A hull with default equipment names its approach command; the probe holds its guess.
+  try {
+    YAML::Node n = YAML::LoadFile(h.path);
+    if (n.IsMap() && n["equipment"]) {
+      h.equipped = true;
+      YAML::Node ac = n["equipment"]["approach_command"];
+      if (ac && ac["name"]) {
+        h.approach.command = ac["name"].as<std::string>();
+        h.approach.command_value = ac["guess"] ? ac["guess"].as<double>() : 1.0;
+      }
+    }
+  } catch (const std::exception&) {
+    // the scenario loader reports what is wrong with the file, at its line
+  }
+  WriteFileAtomic(probe, "scenario: hull_probe\ntime: {integrator: rk4, dt_T: 0.01, t_end_T: 0.1}\n" + VesselYaml(h));
   auto s = Scenario::Load(probe, host);
+  for (const auto& a : s->vessels()[0].actuators) h.actuator_types.push_back(a.type);
   {  // name and service speed (the loader has accepted the file)
     YAML::Node n = YAML::LoadFile(h.path);
     h.name = n["name"] ? n["name"].as<std::string>() : fs::path(h.path).stem().string();
@@ -85,6 +115,16 @@ HullInfo ProbeHull(PluginHost& host, const std::string& hull_yaml) {
     h.stops_deg = std::min(-g.rudder_lower_rad, g.rudder_upper_rad) * kR2D;
     h.rate_deg_s = g.rudder_max_rate_rad_s * kR2D;
   }
+  {  // stops and rate of a steering gear given in the hull file
+    YAML::Node n = YAML::LoadFile(h.path);
+    if (n["steering"] && n["steering"]["stops_deg"]) h.stops_deg = n["steering"]["stops_deg"].as<double>();
+    if (n["steering"] && n["steering"]["rate_deg_s"]) h.rate_deg_s = n["steering"]["rate_deg_s"].as<double>();
+  }
+  ApproachOptions ao;
+  ao.trim_rudder = trim;
+  ao.u = h.u0;
+  ao.command_value = command_value;
+  h.approach = FindSteadyApproach(*s, 0, ao);
   h.length_ft = hull.length_ft();
   h.beam_L = g.length_ft > 0 ? g.beam_ft / g.length_ft : 0.144;
   h.speed_kt = hull.speed_kt();
@@ -95,6 +135,8 @@ HullInfo ProbeHull(PluginHost& host, const std::string& hull_yaml) {
 std::string ScenarioYaml(const HullInfo& h, const std::string& type, double dt_T, const std::string& side, double rudder_deg,
                          double sample_T) {
   const double per = std::isfinite(sample_T) ? sample_T : dt_T;
+  std::ostringstream trim;
+  trim << std::setprecision(17) << "    trim_deg: " << h.approach.rudder_deg << "   # the rudder of the steady approach\n";
   std::ostringstream y;
   y << std::setprecision(12);
   const double tc_rudder = std::isfinite(rudder_deg) ? rudder_deg : std::min(35.0, h.stops_deg);
@@ -105,12 +147,12 @@ std::string ScenarioYaml(const HullInfo& h, const std::string& type, double dt_T
   if (type == "turning_circle") {
     t_end = 100;
     g << "  - type: turning_circle\n    vessel: ship\n    period_T: " << per << "\n    rudder_deg: " << tc_rudder
-      << "   # 35 deg, or the rudder stops if smaller\n    side: " << side << "\n    start_T: 2.0\n";
+      << "   # 35 deg, or the rudder stops if smaller\n    side: " << side << "\n    start_T: 2.0\n" << trim.str();
   } else if (type == "zigzag_10_10" || type == "zigzag_20_20") {
     const double d = std::isfinite(rudder_deg) ? rudder_deg : type == "zigzag_10_10" ? 10.0 : 20.0;
     t_end = 40;  // 4 reversals + the last check crossing end by T ~ 25 for both Mariners
     g << "  - type: zigzag\n    vessel: ship\n    period_T: " << per << "\n    rudder_deg: " << d
-      << "\n    heading_deg: " << d << "\n    cycles: 2\n    side: " << side << "\n    start_T: 2.0\n";
+      << "\n    heading_deg: " << d << "\n    cycles: 2\n    side: " << side << "\n    start_T: 2.0\n" << trim.str();
   } else if (type == "pull_out") {
     // Both sides: vessel "ship" turns to `side`, "ship_other" (20 L away) to the other side.
     t_end = 95;
@@ -119,24 +161,28 @@ std::string ScenarioYaml(const HullInfo& h, const std::string& type, double dt_T
       g << "  - type: pull_out\n    id: pull_out_" << v.first << "\n    vessel: " << v.first << "\n    period_T: " << per
         << "\n    rudder_deg: " << (std::isfinite(rudder_deg) ? rudder_deg : std::min(20.0, h.stops_deg)) << "\n    side: "
         << v.second << "\n    start_T: 2.0\n    min_hold_T: 10.0\n    hold_T: 40.0\n    steady_tol: 0.002\n"
-        << "    steady_window_T: 2.0\n";
+        << "    steady_window_T: 2.0\n" << trim.str();
   } else if (type == "spiral") {
     const double dwell = 25.0;
     const int nsteps = 37;  // the default sequence of the spiral law: 25 .. -25 .. 25
     t_end = 2.0 + dwell * nsteps;
-    g << "  - type: spiral\n    vessel: ship\n    period_T: " << per << "\n    dwell_T: " << dwell << "\n    start_T: 2.0\n";
+    g << "  - type: spiral\n    vessel: ship\n    period_T: " << per << "\n    dwell_T: " << dwell << "\n    start_T: 2.0\n"
+      << trim.str();
   } else {
     throw ConfigError("unknown manoeuvre type '" + type + "'; known: turning_circle, zigzag_10_10, zigzag_20_20, pull_out, spiral, all");
   }
   y << "# Standard manoeuvre '" << type << "' for " << h.name << " (generated by helmsman manoeuvre;\n"
     << "# plugins/manoeuvres/README.md). Rudder sign: delta > 0 turns to port.\n"
     << "scenario: " << h.name << "_" << type << "\n"
-    << "description: \"" << type << " of " << h.name << " from the service speed u = " << h.u0 << " u1\"\n"
+    << "description: \"" << type << " of " << h.name << " after a steady approach at u = " << h.approach.u << " u1 ("
+    << h.approach_mode << ", rudder " << h.approach.rudder_deg << " deg"
+    << (h.approach.command.empty() ? std::string()
+                                   : ", " + h.approach.command + " " + std::to_string(h.approach.command_value))
+    << ")\"\n"
     << "time:\n  integrator: rk4\n  dt_T: " << dt_T << "\n  t_end_T: " << t_end << "\n"
     << VesselYaml(h);
   if (type == "pull_out")
-    y << "  - name: ship_other\n    hull: \"" << h.path << "\"\n    initial: {x_L: 0.0, y_L: 20.0, psi_deg: 0.0, u: " << h.u0
-      << "}\n    actuators:\n      - type: rudder_servo\n";
+    y << OneVessel(h, "ship_other", 20.0);
   y << "guidance:\n" << g.str();
   return y.str();
 }
@@ -146,6 +192,7 @@ ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string
                           double sample_T) {
   ManoeuvreRun out;
   out.type = type;
+  if (type != "pull_out" && type != "spiral") out.side = side;
   const std::string text = ScenarioYaml(h, type, dt_T, side, rudder_deg, sample_T);
   fs::path dir = run_dir.empty() ? fs::temp_directory_path() / fs::unique_path("helmsman-manoeuvre-%%%%%%%%") : fs::path(run_dir);
   OutputDir od(dir.string());  // removed again (with the generated scenario) if the run fails
@@ -168,8 +215,15 @@ ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string
   RunResult r = Simulate(*s, *d, &tee);
   if (run_dir.empty()) fs::remove_all(dir);
   out.wall_s = r.wall_s;
+  // The metrics read rudder angles relative to the trim rudder of the approach (the laws
+  // command trim + their standard angles), so that execute is the first non-zero command.
+  auto relative_to_trim = [&](Track& t) {
+    for (auto& d : t.rudder_deg) d -= h.approach.rudder_deg;
+    for (auto& d : t.cmd_rudder_deg) d -= h.approach.rudder_deg;
+  };
   out.track = TrackFromRecorder(mem, "ship");
   out.track.time_scale_s = s->time_scale_s();
+  relative_to_trim(out.track);
   const double lv = h.L_over_V_s();
   if (type == "turning_circle") {
     out.turning = Turning(out.track);
@@ -184,6 +238,7 @@ ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string
     out.pull_out = PullOut(out.track);
     Track o = TrackFromRecorder(mem, "ship_other");
     o.time_scale_s = s->time_scale_s();
+    relative_to_trim(o);
     out.pull_out_other = PullOut(o);
     const double dr = std::fabs(out.pull_out.r_residual - out.pull_out_other.r_residual);
     out.pull_out_stable = dr < 0.1 * std::fabs(out.pull_out.r_release);
@@ -204,7 +259,16 @@ ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string
       << ",\n  \"time_scale_s\": " << JsonNum(s->time_scale_s()) << ",\n  \"steps\": " << r.steps
       << ",\n  \"wall_time_s\": " << JsonNum(r.wall_s) << ",\n  \"reference_vessel\": \"ship\",\n"
       << "  \"vessels\": [{\"name\": \"ship\", \"hull\": \"" << JsonEscape(h.path) << "\", \"length_ft\": " << JsonNum(h.length_ft)
-      << ", \"length_L\": 1.0, \"beam_L\": " << JsonNum(h.beam_L) << ", \"actuators\": [\"rudder_servo\"]}],\n"
+      << ", \"length_L\": 1.0, \"beam_L\": " << JsonNum(h.beam_L) << ", \"actuators\": [" << [&] {
+           std::string a;
+           for (const auto& t : h.actuator_types) a += (a.empty() ? "\"" : ", \"") + JsonEscape(t) + "\"";
+           return a;
+         }() << "]}],\n"
+      << "  \"approach\": {\"mode\": \"" << h.approach_mode << "\", \"rudder_trim_deg\": " << JsonNum(h.approach.rudder_deg)
+      << ", \"speed_u1\": " << JsonNum(h.approach.u) << ", \"speed_m_s\": " << JsonNum(h.approach.u * h.speed_kt * 1852.0 / 3600.0)
+      << ", \"command\": \"" << JsonEscape(h.approach.command) << "\", \"command_value\": "
+      << (h.approach.command.empty() ? std::string("null") : JsonNum(h.approach.command_value))
+      << ", \"residual\": " << JsonNum(h.approach.residual) << "},\n"
       << "  \"hull\": {\"name\": \"" << JsonEscape(h.name) << "\", \"rudder_stops_deg\": " << JsonNum(h.stops_deg)
       << ", \"rudder_rate_deg_s\": " << JsonNum(h.rate_deg_s) << ", \"service_speed_u1\": " << JsonNum(h.u0)
       << ", \"length_m\": " << JsonNum(h.length_m()) << ", \"speed_m_s\": " << JsonNum(h.speed_m_s())
@@ -223,10 +287,16 @@ std::string ReportMarkdown(const HullInfo& h, const std::vector<ManoeuvreRun>& r
   md << "# Standard manoeuvres: " << h.name << "\n\n"
      << "Hull `" << h.path << "`. L = " << Fmt(h.length_m(), 2) << " m, service speed " << Fmt(h.u0 * h.speed_kt, 2)
      << " kt (V = " << Fmt(h.speed_m_s(), 3) << " m/s), L/V = " << Fmt(h.L_over_V_s(), 2) << " s. Rudder stops +-"
-     << Fmt(h.stops_deg, 1) << " deg, rate " << Fmt(h.rate_deg_s, 1) << " deg/s (URDF). RK4, dt_T = " << dt_T
-     << ". Starboard manoeuvres; lengths in L, times in s.\n\n";
+     << Fmt(h.stops_deg, 1) << " deg, rate " << Fmt(h.rate_deg_s, 1) << " deg/s. RK4, dt_T = " << dt_T
+     << ". Lengths in L, times in s.\n\n"
+     << "**Approach** (" << h.approach_mode << "): steady straight run at u = " << Fmt(h.approach.u, 4) << " u1 ("
+     << Fmt(h.approach.u * h.speed_m_s() / h.u0, 4) << " m/s), trim rudder " << Fmt(h.approach.rudder_deg, 4) << " deg"
+     << (h.approach.command.empty() ? std::string("")
+                                    : ", " + h.approach.command + " = " + Fmt(h.approach.command_value, 4) + " (held)")
+     << "; every manoeuvre angle is taken from the trim rudder. Largest residual d/dT "
+     << Fmt(h.approach.residual * 1e12, 3) << "e-12.\n\n";
   for (const auto& r : runs) {
-    md << "## " << r.type << "\n\n";
+    md << "## " << r.type << (r.side.empty() ? "" : " (" + r.side + ")") << "\n\n";
     if (r.type == "turning_circle") {
       const auto& m = r.turning;
       md << "| metric | value |\n|---|---|\n"
@@ -272,8 +342,10 @@ std::string ReportMarkdown(const HullInfo& h, const std::vector<ManoeuvreRun>& r
            << " | " << (c.pass ? "pass" : "**fail**") << " |\n";
       md << "\n";
     }
+    const std::string dir = r.type + (r.side == "port" ? "_port" : "");
     for (const auto& f : figures)
-      if (f.rfind(r.type + "/", 0) == 0) md << "![" << f << "](" << f << ")\n";
+      if (f.rfind(dir + "/", 0) == 0)
+        md << "![" << f << "](" << f << ")\n";
     md << "\n";
   }
   md << "IMO criteria: Resolution MSC.137(76), Standards for ship manoeuvrability, Annex 5.3 (stopping ability not assessed).\n";

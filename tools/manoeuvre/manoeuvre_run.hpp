@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "helmsman/plugin.hpp"
+#include "approach.hpp"
 #include "manoeuvre_metrics.hpp"
 
 namespace helmsman::manoeuvre {
@@ -13,6 +14,12 @@ struct HullInfo {
   double stops_deg = 30, rate_deg_s = 2;   // rudder servo limits (from the hull's URDF)
   double u0 = 1.0;                 // service speed, units of u1 (coefficients.u0 / conventions.u0)
   double length_ft = 0, beam_L = 0.144, speed_kt = 0, time_scale_s = 1;
+  // The hull file's default equipment (its actuators and approach command), if it has one;
+  // else the vessel gets a rudder_servo.
+  bool equipped = false;
+  std::vector<std::string> actuator_types;
+  std::string approach_mode = "trimmed";  // or "zero_rudder" (the rudder held at 0 from the start)
+  Approach approach;                      // the steady approach the manoeuvres start from
   double length_m() const { return length_ft * 0.3048; }
   double speed_m_s() const { return u0 * speed_kt * 1852.0 / 3600.0; }
   double L_over_V_s() const { return length_m() / speed_m_s(); }
@@ -20,7 +27,11 @@ struct HullInfo {
 
 // Reads the hull: loads it through a one-vessel probe scenario in a temporary directory
 // (errors point at the hull files); ConfigError if the file cannot be read.
-HullInfo ProbeHull(PluginHost& host, const std::string& hull_yaml);
+// The approach: with `trim` (the default) the rudder that holds the straight run steady is
+// found first and every manoeuvre angle is taken from it; the approach command (a propeller
+// speed) is found for the approach speed unless `command_value` is given (ApproachOptions).
+HullInfo ProbeHull(PluginHost& host, const std::string& hull_yaml, bool trim = true,
+                   double command_value = std::numeric_limits<double>::quiet_NaN());
 
 // Known types: turning_circle, zigzag_10_10, zigzag_20_20, pull_out, spiral.
 const std::vector<std::string>& ManoeuvreTypes();
@@ -36,6 +47,7 @@ std::string ScenarioYaml(const HullInfo& h, const std::string& type, double dt_T
 
 struct ManoeuvreRun {
   std::string type;
+  std::string side;               // starboard or port (turning circle and zig-zags)
   Track track;
   std::string metrics_json, imo_json;
   std::vector<ImoCheck> imo;

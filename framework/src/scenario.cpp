@@ -306,7 +306,9 @@ struct ScenarioLoader {
       slot.type = gn.Require<std::string>("type");
       slot.id = IdOf(gn, slot.type);
       slot.vessel = VesselRef(gn, "vessel");
-      slot.period_T = gn.Number("period_T", ic.dt_T, 1e-12, INFINITY);
+      if (gn.Has("period_T") && gn.Has("period_s")) gn.Child("period_s").Fail("give period_T or period_s", "not both");
+      slot.period_T = gn.Has("period_s") ? gn.Number("period_s", 1e-12, INFINITY) / s.time_scale_s_
+                                         : gn.Number("period_T", ic.dt_T, 1e-12, INFINITY);
       double n = slot.period_T / ic.dt_T;
       slot.period_steps = static_cast<int>(std::lround(n));
       if (slot.period_steps < 1 || std::fabs(n - slot.period_steps) > 1e-9 * n)

@@ -6,8 +6,10 @@
 # SI units: m, kg, s, rad/s, rev/s; angles in the steering block in deg as named.
 # Primed (_p) coefficients are nondimensional: forces / (0.5 rho L d U^2),
 # moments / (0.5 rho L^2 d U^2), masses / (0.5 rho L^2 d), J_z / (0.5 rho L^4 d).
-# Conventions: midship origin, x forward, y starboard, z down; r > 0 and delta > 0 turn
-# the ship to starboard; U = sqrt(u^2 + v_m^2) (instantaneous).
+# Conventions: midship origin, x forward, y starboard, z down; r > 0 and the paper's delta > 0
+# turn the ship to starboard; U = sqrt(u^2 + v_m^2) (instantaneous). Helmsman's rudder_deg
+# command and rudder_rad signal keep the SNAME sign (positive turns to port): mmg_rudder
+# takes delta = -rudder_rad.
 # Code: plugins/mmg_hull, plugins/mmg_propeller, plugins/mmg_rudder (numerical cores).
 
 name: kvlcc2_l7

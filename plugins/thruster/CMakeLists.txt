@@ -1,0 +1,1 @@
+helmsman_add_plugin(thruster thruster.cpp)  # Actuator `tunnel_thruster`; README.md

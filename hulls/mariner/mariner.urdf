@@ -2,7 +2,7 @@
 <!--
   Mariner-type study ship of J. J. Uhrin III, NPS thesis (1976).
   Units: metres, radians, kilograms, seconds (1 ft = 0.3048 m, 1 long ton = 1016.047 kg).
-  "seed line N" = 1-based line of /work/shared/seed/000_735e46ebc51399fd.txt. See README.md.
+  "seed line N" = 1-based line of ../shared/seed/000_735e46ebc51399fd.txt. See README.md.
 
   Frame of base_link: origin at midships (x_g = 0, seed line 337), on the centreline, at the
   waterline. Axes are the thesis / SNAME body axes: x forward, y to STARBOARD, z DOWN

@@ -2,7 +2,7 @@
 # J. J. Uhrin III, "Sampled Data Adaptive Digital Computer Control of Surface
 # Ship Maneuvers", NPS thesis, June 1976.
 # "seed line N" = 1-based line N of the thesis OCR text
-# /work/shared/seed/000_735e46ebc51399fd.txt. Sources and sign reasoning: README.md.
+# ../shared/seed/000_735e46ebc51399fd.txt. Sources and sign reasoning: README.md.
 #
 # The hull equations used by the model (x_g = 0, seed line 337; prime units):
 #   (m - Yvdot) v' - Yrdot r'  = Yv v + (Yr - m u) r + Ydelta delta

@@ -73,8 +73,8 @@ std::unique_ptr<Actuator> Make(const ConfigNode& c, const BuildContext& ctx) {
   const PropellerParams p = ReadPropeller(ctx.hull_data->Child(section), L, rho);
   const double tau_s = c.Number("shaft_time_constant_s", 0.0, 0.0, 1e6);
   const double tau_T = tau_s / ctx.time_scale_s;
-  if (tau_s > 0 && ctx.dt_T > tau_T)
-    c.Child("shaft_time_constant_s").Fail("shorter than the integration step", "use a smaller dt or a longer time constant");
+  if (tau_s > 0 && ctx.dt_T > 2 * tau_T)  // explicit integrators: stable for h < 2 tau
+    c.Child("shaft_time_constant_s").Fail("less than half the integration step", "use a smaller dt or a longer time constant");
   return std::make_unique<MmgPropeller>(p, c.Optional<std::string>("id", "mmg_propeller"),
                                         c.Optional<std::string>("command", "propeller_rps"), tau_T, L, U0,
                                         ctx.hull->force_unit_N());

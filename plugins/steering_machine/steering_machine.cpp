@@ -64,11 +64,12 @@ std::unique_ptr<Actuator> Make(const ConfigNode& p, const BuildContext& ctx) {
   q.initial_deg = p.Number("initial_deg", 0.0, -90.0, 90.0);
   q.command = p.Optional<std::string>("command", "rudder_deg");
   q.signal = p.Optional<std::string>("signal", "rudder_rad");
-  // An explicit integrator must resolve the time constant (one step of Euler would overshoot).
-  if (ctx.dt_T > 0 && q.time_constant_T < ctx.dt_T)
-    p.Fail("the time constant " + FormatNumber(tau_s) + " s is shorter than the integration step (" +
-               FormatNumber(ctx.dt_T * ctx.time_scale_s) + " s)",
-           "use a step no longer than time_constant_s, or a longer time_constant_s");
+  // The explicit integrators are stable on a first-order lag for h < 2 T_R (Euler and Heun;
+  // RK4 up to 2.78 T_R): a longer step would make the rudder oscillate and grow.
+  if (ctx.dt_T > 0 && ctx.dt_T > 2 * q.time_constant_T)
+    p.Fail("the integration step (" + FormatNumber(ctx.dt_T * ctx.time_scale_s) + " s) is more than twice the time constant " +
+               FormatNumber(tau_s) + " s, the explicit integrators' stability limit",
+           "use a step no longer than 2 time_constant_s, or a longer time_constant_s");
   return std::make_unique<SteeringMachine>(q);
 }
 

@@ -48,8 +48,8 @@ std::unique_ptr<Actuator> Make(const ConfigNode& p, const BuildContext& ctx) {
   const double x = p.Has("x_m") ? p.Number("x_m", -1e4, 1e4) : p.Number("x_L", 0.45, -1.0, 1.0) * L;
   const double tau_s = p.Number("time_constant_s", 1.0, 1e-6, 1e6);
   const double tau_T = tau_s / ctx.time_scale_s;
-  if (ctx.dt_T > tau_T)
-    p.Child("time_constant_s").Fail("shorter than the integration step", "use a smaller step or a longer time constant");
+  if (ctx.dt_T > 2 * tau_T)  // explicit integrators: stable for h < 2 tau
+    p.Child("time_constant_s").Fail("less than half the integration step", "use a smaller step or a longer time constant");
   return std::make_unique<TunnelThruster>(tmax, x, tau_T, p.Optional<std::string>("command", "thruster_percent"),
                                           ctx.hull->force_unit_N(), ctx.hull->moment_unit_Nm());
 }

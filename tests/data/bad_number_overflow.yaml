@@ -5,3 +5,4 @@ vessels:
   - name: A
     hull: ../../hulls/mariner/mariner.yaml
     commands: {rudder_deg: 1e400}
+    actuators: [{type: rudder_servo}]  # reads rudder_deg, so the value itself is checked

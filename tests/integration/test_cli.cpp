@@ -37,6 +37,11 @@ TEST(Cli, RunWritesTimeseriesAndSummary) {
   const auto header = Split(lines[0], ',');
   for (const char* c : {"t_s", "T", "A.x_L", "A.y_L", "A.psi_deg", "A.u", "A.v", "A.r", "A.rudder_deg"})
     EXPECT_NE(std::find(header.begin(), header.end(), c), header.end()) << c << " not in " << lines[0];
+  // Commands some component reads (the servo's rudder_deg) and signals with a writer (its
+  // rudder_rad) are recorded; the speed command, which nothing on A reads, is not.
+  for (const char* c : {"A.cmd.rudder_deg", "A.sig.rudder_rad"})
+    EXPECT_NE(std::find(header.begin(), header.end(), c), header.end()) << c << " not in " << lines[0];
+  EXPECT_EQ(std::find(header.begin(), header.end(), "A.cmd.speed"), header.end()) << lines[0];
   // record_every 5 over 50 steps: rows at steps 0, 5, ..., 50.
   EXPECT_EQ(lines.size(), 1u + 11u);
   const auto last = Split(lines.back(), ',');
@@ -63,6 +68,8 @@ TEST(Cli, RunWritesTimeseriesAndSummary) {
             "['command_pulse: A.rudder_deg = 5 for 35 <= T < 36']\n");
   EXPECT_EQ(JsonFields(summary, "abs(d['vessels'][0]['final']['x_L'] - " + std::to_string(col("A.x_L")) + ") < 1e-6"),
             "True\n");
+  // The final held commands, by name (the pulse starts at T = 35).
+  EXPECT_EQ(JsonFields(summary, "d['vessels'][0]['final']['commands']"), "{'rudder_deg': 0}\n");
 }
 
 TEST(Cli, RunDefaultOutputDirectory) {
@@ -80,7 +87,7 @@ TEST(Cli, CheckMisspeltKeyExits1AndWritesNothing) {
   auto r = RunCommand(kCli + " check " + ShellQuote(f), cwd.str());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, f + ":11:9: error: vessels[0].actuators[0]: key 'stops_dg' is not a parameter; did you mean 'stops_deg'? known keys: "
-                       "error_limit_deg, gain_form, id, initial_deg, max_rate_deg_s, stops_deg, type\n");
+                       "command, error_limit_deg, gain_form, id, initial_deg, max_rate_deg_s, signal, stops_deg, type\n");
   EXPECT_EQ(r.out, "");
   EXPECT_TRUE(cwd.Entries().empty());
 }
@@ -169,7 +176,7 @@ TEST(Cli, ScenarioPluginWithWrongAbi) {
   WriteFile(f, ReadFile(Turn()) + "plugins: [" + std::string(TEST_PLUGIN_WRONG_ABI) + "]\n");
   auto r = RunCommand(kCli + " run " + ShellQuote(f) + " --out " + ShellQuote(cwd / "out"), cwd.str());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, std::string(TEST_PLUGIN_WRONG_ABI) + ": built against plugin ABI 99, framework is ABI 2; rebuild the plugin\n");
+  EXPECT_EQ(r.err, std::string(TEST_PLUGIN_WRONG_ABI) + ": built against plugin ABI 99, framework is ABI 3; rebuild the plugin\n");
   EXPECT_EQ(cwd.Entries(), std::vector<std::string>{"abi.yaml"});
 }
 

@@ -32,7 +32,14 @@ std::vector<std::string> ConfigFiles() {
 // Short horizon: 2 T (50 steps at the thesis's DELT 0.04), in whichever form the file uses.
 std::vector<std::string> ShortHorizon(const std::string& file) {
   YAML::Node y = YAML::LoadFile(file);
-  if (y["time"] && y["time"]["t_end_s"]) return {"time.t_end_s=41.6953"};
+  if (y["time"] && y["time"]["t_end_s"]) {
+    // 2 T in seconds of this scenario's time scale (41.6953 s for the Mariner)
+    auto s = helmsman::Scenario::Load(file, Host());
+    std::ostringstream os;
+    os.precision(17);
+    os << "time.t_end_s=" << 2.0 * s->time_scale_s();
+    return {os.str()};
+  }
   return {"time.t_end_T=2.0"};
 }
 
@@ -69,9 +76,15 @@ TEST(Configs, EveryConfigLoadsAndRunsAShortHorizon) {
     // The recorded columns every tool relies on, for every vessel.
     const auto& cols = run->rec.columns();
     for (const char* c : {"t_s", "T"}) EXPECT_NE(std::find(cols.begin(), cols.end(), c), cols.end()) << c;
-    for (const auto& v : s.vessels())
-      for (const char* k : {"x_L", "y_L", "psi_deg", "u", "v", "r", "rudder_deg"})
-        EXPECT_NE(std::find(cols.begin(), cols.end(), v.name + "." + k), cols.end()) << v.name << "." << k;
+    // rudder_deg is the thesis hulls' own column (a hull's RecordColumns); the MMG and 4-DOF
+    // hulls record their rudder as a steering gear's state or signal instead.
+    auto has = [&](const std::string& c) { return std::find(cols.begin(), cols.end(), c) != cols.end(); };
+    for (const auto& v : s.vessels()) {
+      for (const char* k : {"x_L", "y_L", "psi_deg", "u", "v", "r", "speed_kt"})
+        EXPECT_TRUE(has(v.name + "." + k)) << v.name << "." << k;
+      const bool thesis_hull = v.hull_type == "linear_3dof" || v.hull_type == "nonlinear_3dof";
+      if (thesis_hull) EXPECT_TRUE(has(v.name + ".rudder_deg")) << v.name;
+    }
     // Rows: every record_every-th step and the last one.
     const long n = run->result.steps, k = s.integrator().record_every;
     EXPECT_EQ(static_cast<long>(run->rec.rows().size()), n / k + 1 + (n % k ? 1 : 0));
@@ -80,6 +93,7 @@ TEST(Configs, EveryConfigLoadsAndRunsAShortHorizon) {
     // servo clips its state to the stops exactly).
     for (std::size_t i = 0; i < s.vessels().size(); ++i) {
       const auto& v = s.vessels()[i];
+      if (!has(v.name + ".rudder_deg")) continue;  // checked by the steering gear's own tests
       const double stops = RudderStopsDeg(f, v, i);
       for (double d : run->Col(v.name + ".rudder_deg")) EXPECT_LE(std::fabs(d), stops + 1e-9) << v.name;
     }

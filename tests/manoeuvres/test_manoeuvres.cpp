@@ -5,6 +5,7 @@
 #include <boost/filesystem.hpp>
 #include <cmath>
 
+#include "helmsman/channels.hpp"
 #include "helmsman/config.hpp"
 #include "helmsman/plugin.hpp"
 #include "manoeuvre_metrics.hpp"
@@ -145,6 +146,13 @@ TEST(ManoeuvreLaws, ZigzagHandComputed) {
   BuildContext ctx;
   auto law = Host().registry().Get<GuidanceLaw>("zigzag", p.Child("type"))(p, ctx);
   p.CheckAllKeysUsed();
+  // The law writes one command, the default rudder_deg; laid out alone.
+  const auto written = law->CommandsWritten();
+  ASSERT_EQ(written.size(), 1u);
+  EXPECT_EQ(written[0].name, "rudder_deg");
+  StandaloneChannels chans(written, {});
+  law->Connect(chans);
+  const std::size_t rudder = chans.Command("rudder_deg");
   auto mem = law->AllocateMemory();
   std::vector<double> meas;
   std::vector<std::string> ch;
@@ -153,14 +161,14 @@ TEST(ManoeuvreLaws, ZigzagHandComputed) {
   // (one cycle) the next check crossing (T = 7) sets amidships.
   const double pts[][3] = {{0, 0, 0},      {1, 5, -10},     {2, 14.9, -10}, {3, 15.01, 10},
                            {4, -4.9, 10},  {5, -5.01, -10},  {6, 14.0, -10}, {7, 15.01, 0}, {8, -20, 0}};
-  Commands out;
+  Commands out = chans.MakeCommands();
   for (const auto& q : pts) {
     WorldView w;
     w.T = q[0];
     w.vessels.push_back(VesselInfo{nullptr, Kinematics{0, 0, q[1] * kPi / 180, 1, 0, 0}});
     GuidanceContext c{q[0], w, 0, meas, ch};
     law->Update(c, mem.get(), out);
-    EXPECT_DOUBLE_EQ(out.rudder_deg, q[2]) << "T = " << q[0];
+    EXPECT_DOUBLE_EQ(out[rudder], q[2]) << "T = " << q[0];
   }
 }
 
@@ -195,10 +203,19 @@ struct Expected {
 TEST(ManoeuvreHulls, EveryHullTurningAndZigzag) {
   const std::map<std::string, Expected> expected = {
       {"mariner", {2.98857, 1.20113, 2.80620, 1.85856, -0.18581, 5.8717, 9.6237, 17.2605}},
-      {"mariner_nonlinear", {3.50463, 2.60869, 6.39293, 6.90637, 0.22123, 5.2481, 4.6397, 7.8456}},
+      // Chislett Mariner from its trimmed approach (+1.1078 deg of rudder holds it straight;
+      // from the zero-rudder start these were 3.50463, 2.60869, 6.39293, 6.90637, 0.22123,
+      // 5.2481, 4.6397, 7.8456).
+      {"mariner_nonlinear", {3.57998, 2.62466, 6.41196, 6.91729, 0.21908, 4.3449, 5.4321, 7.3978}},
       // Son & Nomoto container ship (linear, rudder stops 10 deg: the "20/20" zig-zag is
       // clipped at 10 deg; its steady speed rises with the drift angle as the surge is held).
-      {"container_son_nomoto", {5.14226, 2.78262, 5.77736, 4.31945, -0.02936, 4.2294, 7.4904, 6.8592}}};
+      {"container_son_nomoto", {5.14226, 2.78262, 5.77736, 4.31945, -0.02936, 4.2294, 7.4904, 6.8592}},
+      // Son & Nomoto 4-DOF (MSS container.m) at 7.0 m/s with 66.85 rpm held, stops 10 deg.
+      {"container_4dof", {5.72807, 3.87582, 8.47975, 8.22003, 0.19755, 3.4876, 4.6563, 4.4972}},
+      // KVLCC2 (MMG standard method) at 1.179 m/s with 11.85 rps held; the full-scale ship is
+      // the same nondimensionally (Froude scaling in data).
+      {"kvlcc2_l7", {3.08133, 1.33158, 3.11835, 2.32330, 0.61696, 5.1105, 13.8036, 10.8989}},
+      {"kvlcc2_full", {3.08133, 1.33158, 3.11835, 2.32330, 0.61696, 5.1105, 13.8036, 10.8989}}};
   int n = 0;
   for (fs::directory_iterator it(fs::path(HELMSMAN_SOURCE_DIR) / "hulls"), end; it != end; ++it) {
     const std::string name = it->path().filename().string();

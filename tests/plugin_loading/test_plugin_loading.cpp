@@ -65,7 +65,7 @@ TEST(PluginLoading, NoManifest) {
 TEST(PluginLoading, WrongAbiVersion) {
   PluginHost host;
   EXPECT_EQ(LoadError(host, kWrongAbi),
-            kWrongAbi + ": built against plugin ABI 99, framework is ABI 2; rebuild the plugin");
+            kWrongAbi + ": built against plugin ABI 99, framework is ABI 3; rebuild the plugin");
   EXPECT_TRUE(host.libraries().empty());
 }
 
@@ -251,6 +251,43 @@ TEST(PluginLoading, ScenarioNamesAMissingPluginLibrary) {
   const std::string m = MessageOf<helmsman::ConfigError>([&] { helmsman::Scenario::Load(path, host); });
   EXPECT_EQ(m, path + ":2:11: error: plugins[0]: plugin library '" + dir.str() +
                    "/libhelmsman_plugin_nothing.so' does not exist; check the path");
+}
+
+// Required channels (ChannelSpec::required), with the test plugin's test_required_reader: it
+// reads the command test_demand and the signal test_level (written by test_level_source) and
+// writes their product as test_echo (tests/data/bad_channel_required_*.yaml,
+// bad_channel_signal_order.yaml).
+TEST(PluginLoading, RequiredChannelsMustBeConnected) {
+  PluginHost host;
+  host.LoadDirectory(kRealDir);
+  host.LoadLibrary(kGood);
+  auto error = [&](const std::string& f) {
+    return MessageOf<helmsman::ConfigError>([&] { helmsman::Scenario::Load(f, host); });
+  };
+  // A required signal with no writer at all.
+  std::string f = DataPath("bad_channel_required_signal.yaml");
+  EXPECT_EQ(error(f), f + ":11:15: error: vessels[0].actuators[0].type: actuator 'test_required_reader' "
+                          "(test_required_reader) reads signal 'test_level' [1], which no component of vessel 'A' "
+                          "writes; add the actuator that writes it before this one; signals written now: (none)");
+  // Its writer listed after the reader.
+  f = DataPath("bad_channel_signal_order.yaml");
+  EXPECT_EQ(error(f), f + ":11:15: error: vessels[0].actuators[0].type: actuator 'test_required_reader' "
+                          "(test_required_reader) reads signal 'test_level', which an actuator listed after it writes; "
+                          "list the writer before the reader under 'actuators:'");
+  // Written, but the required command is set by nothing (no `commands:` entry, law or event).
+  f = DataPath("bad_channel_required_command.yaml");
+  EXPECT_EQ(error(f), f + ":6:5: error: vessels[0]: command 'test_demand' [1] read by actuator 'test_required_reader' "
+                          "is set by nothing; give it a value under 'commands:' or add a guidance law or event that "
+                          "writes it");
+  // Connected: the reader sees the command and the signal (2 * 3); the signals with a writer
+  // are recorded as <vessel>.sig.<name>, the command as <vessel>.cmd.<name>.
+  auto s = helmsman::Scenario::Load(f, host, {"vessels[0].commands={test_demand: 2.0}"});
+  auto d = s->AllocateData();
+  helmsman::MemoryRecorder rec;
+  helmsman::Simulate(*s, *d, &rec);
+  EXPECT_EQ(rec.Column("A.sig.test_level").back(), 3.0);
+  EXPECT_EQ(rec.Column("A.sig.test_echo").back(), 6.0);
+  EXPECT_EQ(rec.Column("A.cmd.test_demand").back(), 2.0);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ std::string LoadError(const std::string& file, const std::vector<std::string>& o
 TEST(ConfigErrors, MisspeltKey) {
   const std::string f = DataPath("bad_misspelt_key.yaml");
   EXPECT_EQ(LoadError(f), f + ":11:9: error: vessels[0].actuators[0]: key 'stops_dg' is not a parameter; "
-                              "did you mean 'stops_deg'? known keys: error_limit_deg, gain_form, id, initial_deg, max_rate_deg_s, stops_deg, type");
+                              "did you mean 'stops_deg'? known keys: command, error_limit_deg, gain_form, id, initial_deg, max_rate_deg_s, signal, stops_deg, type");
 }
 
 TEST(ConfigErrors, AllUnknownKeysReportedAtOnceInFileOrder) {
@@ -33,7 +33,7 @@ TEST(ConfigErrors, AllUnknownKeysReportedAtOnceInFileOrder) {
   EXPECT_EQ(LoadError(f),
             f + ":3:1: error: (top level): key 'descripton' is not a parameter; did you mean 'description'? "
                 "known keys: collision_warning, description, events, "
-                "guidance, interactions, plugins, scenario, time, vessels\n" +
+                "guidance, interactions, monitors, plugins, scenario, time, vessels\n" +
             f + ":7:3: error: time: key 'record_evry' is not a parameter; did you mean 'record_every'? known keys: blowup_limit, dt_T, dt_s, "
                 "integrator, record_every, t_end_T, t_end_s");
 }
@@ -307,7 +307,10 @@ TEST(Overrides, AppliedToTheScenario) {
   auto idx = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
   EXPECT_NEAR(s->initial_state()[idx("A.psi_rad")], M_PI / 2, 1e-15);
   EXPECT_EQ(s->initial_state()[idx("A.rudder_servo.delta_deg")], 3.5);
-  EXPECT_EQ(s->vessels()[0].initial_commands.rudder_deg, 1.5);
+  const auto& v0 = s->vessels()[0];
+  const std::size_t rudder_cmd = v0.layout.CommandIndex("rudder_deg");
+  ASSERT_NE(rudder_cmd, std::string::npos);
+  EXPECT_EQ(v0.initial_commands[rudder_cmd], 1.5);
   ASSERT_EQ(s->events().size(), 1u);
   EXPECT_TRUE(Contains(s->events()[0].model->Describe(), "A.rudder_deg = -5")) << s->events()[0].model->Describe();
   // The file itself is unchanged: loading it again gives the original values.
@@ -508,6 +511,88 @@ TEST(ConfigErrors, PulseShorterThanTheStep) {
             f + ":26:11: error: events[0].to_T: the pulse lasts 1 T, less than the step dt_T = 2, so it could fall "
                 "between the integrator's evaluation times; use a step no longer than the pulse");
   EXPECT_NO_THROW(Scenario::Load(f, Host(), {"time.dt_T=1"}));  // exactly one step: seen
+}
+
+// --- channels: commands and signals connected at load -----------------------------------
+// Each component declares the commands it reads or writes and the signals it writes or reads
+// (helmsman/model.hpp); the loader connects them per vessel and rejects what cannot connect.
+
+// (1) A `commands:` entry must name a command some component of the vessel reads.
+TEST(ChannelErrors, UnknownCommandUnderCommandsListsTheVesselsCommands) {
+  const std::string f = DataPath("bad_channel_unknown_command.yaml");
+  EXPECT_EQ(LoadError(f), f + ":8:29: error: vessels[0].commands.rudderr_deg: no component of vessel 'A' reads a "
+                              "command 'rudderr_deg'; commands read on A: rudder_deg, speed");
+  // Spelt right it loads, and the value is the held command's initial value.
+  auto s = Scenario::Load(f, Host(), {"vessels[0].commands={rudder_deg: 1.0}"});
+  const auto& v = s->vessels()[0];
+  ASSERT_EQ(v.layout.commands.size(), 2u);
+  EXPECT_EQ(v.layout.commands[0].name, "rudder_deg");
+  EXPECT_EQ(v.layout.commands[1].name, "speed");
+  EXPECT_EQ(v.initial_commands[0], 1.0);
+  EXPECT_TRUE(std::isnan(v.initial_commands[1]));  // the speed command: unset until written
+}
+
+// (2) A guidance law or an event writing a command that no actuator of its vessel reads.
+TEST(ChannelErrors, GuidanceLawWritingACommandNobodyReads) {
+  std::string f = DataPath("bad_channel_unread_guidance_command.yaml");
+  const std::string hint = " (name one of them in its parameters, or add the actuator that reads it)";
+  EXPECT_EQ(LoadError(f), f + ":12:11: error: guidance[0].type: guidance law 'turning_circle' writes command 'nosuch' "
+                              "[deg], which no component of vessel 'A' reads; commands read on A: rudder_deg" + hint);
+  EXPECT_NO_THROW(Scenario::Load(f, Host(), {"guidance[0].command=rudder_deg"}));
+  // The law's default command, rudder_deg, on a vessel without a rudder servo.
+  f = DataPath("bad_channel_no_rudder_actuator.yaml");
+  EXPECT_EQ(LoadError(f), f + ":19:11: error: guidance[0].type: guidance law 'hdgras_autopilot' writes command "
+                              "'rudder_deg' [deg], which no component of vessel 'B' reads; commands read on B: speed" + hint);
+}
+
+// command_pulse's `command:` may be any command of its vessel (it was a choice of rudder_deg
+// and speed); one no actuator reads is rejected when the channels are connected.
+TEST(ChannelErrors, EventWritingACommandNobodyReads) {
+  const std::string f = DataPath("bad_channel_event_command.yaml");
+  EXPECT_EQ(LoadError(f), f + ":11:11: error: events[0].type: event 'command_pulse' writes command 'speed', which no "
+                              "component of vessel 'A' reads; commands read on A: rudder_deg (name one of them in its "
+                              "parameters, or add the actuator that reads it)");
+  auto s = Scenario::Load(f, Host(), {"events[0].command=rudder_deg"});
+  ASSERT_EQ(s->events().size(), 1u);
+  EXPECT_EQ(s->events()[0].model->Describe(), "command_pulse: A.rudder_deg = 1.5 for 0 <= T < inf");
+}
+
+// (3) One writer per signal: two rudder servos both writing rudder_rad.
+TEST(ChannelErrors, TwoWritersOfOneSignal) {
+  const std::string f = DataPath("bad_channel_two_writers.yaml");
+  EXPECT_EQ(LoadError(f), f + ":10:15: error: vessels[0].actuators[1].type: signal 'rudder_rad' of vessel 'A' is written "
+                              "by both actuator 'rudder_servo' (rudder_servo) and actuator 'second_servo' (rudder_servo); "
+                              "one writer per signal: give one of them another output name, or remove one");
+  // With its own output name the second servo loads; its signal is recorded, unread.
+  auto s = Scenario::Load(f, Host(), {"vessels[0].actuators[1].signal=second_rudder_rad"});
+  const auto& L = s->vessels()[0].layout;
+  const std::size_t k = L.SignalIndex("second_rudder_rad");
+  ASSERT_NE(k, std::string::npos);
+  EXPECT_EQ(L.signal_writer[k], "actuator 'second_servo' (rudder_servo)");
+  EXPECT_EQ(L.signal_writer[L.SignalIndex("rudder_rad")], "actuator 'rudder_servo' (rudder_servo)");
+}
+
+// (5) The built-in collision warning moved to the Monitor plugin collision_warning.
+TEST(ChannelErrors, OldCollisionWarningKeyPointsAtMonitors) {
+  const std::string f = DataPath("bad_channel_collision_warning_key.yaml");
+  EXPECT_EQ(LoadError(f), f + ":7:20: error: collision_warning: 'collision_warning' is now a monitor plugin; write "
+                              "monitors: [{type: collision_warning, ady_L: ..., adx_L: ...}] (plugins/monitor_collision)");
+  // What the message says to write loads, with the monitor and its parameters; without the
+  // key there is no monitor (the warning is no longer on by default).
+  std::string text = ReadFile(f);
+  const std::string hull = "../../hulls/mariner/mariner.yaml", key = "collision_warning: {enabled: false}";
+  ASSERT_NE(text.find(hull), std::string::npos);
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(hull), hull.size(), MarinerHull());
+  TempDir dir;
+  const std::string without = dir / "without.yaml", with = dir / "with.yaml";
+  WriteFile(without, std::string(text).replace(text.find(key), key.size(), ""));
+  WriteFile(with, std::string(text).replace(text.find(key), key.size(),
+                                            "monitors: [{type: collision_warning, ady_L: 0.05, adx_L: 1.0}]"));
+  EXPECT_TRUE(Scenario::Load(without, Host())->monitors().empty());
+  auto s = Scenario::Load(with, Host());
+  ASSERT_EQ(s->monitors().size(), 1u);
+  EXPECT_EQ(s->monitors()[0].type, "collision_warning");
 }
 
 }  // namespace

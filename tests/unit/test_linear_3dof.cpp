@@ -6,12 +6,14 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "helmsman/channels.hpp"
 #include "helmsman/config.hpp"
 #include "helmsman/geometry.hpp"
 #include "linear_3dof.hpp"
 #include "support/test_support.hpp"
 
 using helmsman::ConfigNode;
+using helmsman::StandaloneChannels;
 using helmsman::VesselSignals;
 using helmsman::linear3dof::Linear3Dof;
 using namespace helmsman_test;
@@ -22,13 +24,20 @@ namespace {
 struct MarinerFixture : ::testing::Test {
   ConfigNode yaml = ConfigNode::LoadFile(MarinerHull());
   std::unique_ptr<Linear3Dof> hull;
+  // The hull's signals (rudder_rad, surge_speed_*, rudder_equivalent_*) laid out alone.
+  std::unique_ptr<StandaloneChannels> ch;
   void SetUp() override {
     ConfigNode norm = yaml.Child("normalisation");
     helmsman::HullContext ctx{&yaml, helmsman::LoadHullGeometry(yaml.Path("geometry")),
                               norm.Number("length_ft"), norm.Number("speed_kt"),
                               norm.Number("time_scale_s")};
     hull = std::make_unique<Linear3Dof>(ctx);
+    ch = std::make_unique<StandaloneChannels>(std::vector<helmsman::ChannelSpec>{}, hull->SignalsRead());
+    hull->Connect(*ch);
   }
+  // Signals at their initial values (every named signal 0, no force).
+  VesselSignals Sig() const { return ch->MakeSignals(); }
+  std::size_t Slot(const char* name) const { return ch->Signal(name); }
   // dx/dT at a state (x, y, psi, u, v, r) with signals s.
   std::array<double, 6> Deriv(const std::array<double, 6>& x, const VesselSignals& s) const {
     std::array<double, 6> dx{};
@@ -40,7 +49,7 @@ struct MarinerFixture : ::testing::Test {
   // exact up to round-off.
   void SwayYaw(Eigen::Matrix2d& J, Eigen::Vector2d& b) const {
     const double eps = 1e-3;
-    VesselSignals s;
+    VesselSignals s = Sig();
     for (int j = 0; j < 2; ++j) {
       std::array<double, 6> xp{0, 0, 0, 1, 0, 0}, xm = xp;
       xp[4 + j] += eps;
@@ -49,9 +58,9 @@ struct MarinerFixture : ::testing::Test {
       J(0, j) = (dp[4] - dm[4]) / (2 * eps);
       J(1, j) = (dp[5] - dm[5]) / (2 * eps);
     }
-    VesselSignals sp, sm;
-    sp.rudder_rad = eps;
-    sm.rudder_rad = -eps;
+    VesselSignals sp = Sig(), sm = Sig();
+    sp[Slot("rudder_rad")] = eps;
+    sm[Slot("rudder_rad")] = -eps;
     std::array<double, 6> x0{0, 0, 0, 1, 0, 0};
     auto dp = Deriv(x0, sp), dm = Deriv(x0, sm);
     b << (dp[4] - dm[4]) / (2 * eps), (dp[5] - dm[5]) / (2 * eps);
@@ -110,8 +119,8 @@ TEST_F(MarinerFixture, StatesAreTheRequiredSix) {
 //   u'  = I3/0.0085                          = 1.764705882353e-2
 //   x'  = 0.9 cos30 - 0.05 sin30 = 0.7544228634060;  y' = 0.9 sin30 + 0.05 cos30 = 0.4933012701892
 TEST_F(MarinerFixture, DerivativesAtAChosenState) {
-  VesselSignals s;
-  s.rudder_rad = 0.1;
+  VesselSignals s = Sig();
+  s[Slot("rudder_rad")] = 0.1;
   s.X = 3e-5;
   s.Y = 1e-4;
   s.N = -2e-5;
@@ -130,14 +139,14 @@ TEST_F(MarinerFixture, DerivativesAtAChosenState) {
 // kinematics use u_eff = 1.25, the hull's own surge equation is frozen (u' = 0), sway and
 // yaw are unchanged (they do not depend on u in the linear model).
 TEST_F(MarinerFixture, PropulsionSetsEffectiveSpeedAndFreezesSurge) {
-  VesselSignals s;
-  s.rudder_rad = 0.1;
+  VesselSignals s = Sig();
+  s[Slot("rudder_rad")] = 0.1;
   s.X = 3e-5;
   s.Y = 1e-4;
   s.N = -2e-5;
-  s.speed_set = true;
-  s.speed_u = 1.2;
-  s.speed_offset = 0.05;
+  s[Slot("surge_speed_set")] = 1.0;
+  s[Slot("surge_speed_u")] = 1.2;
+  s[Slot("surge_speed_offset")] = 0.05;
   const double psi = 30.0 * M_PI / 180.0;
   auto dx = Deriv({0.3, -0.7, psi, 0.9, 0.05, -0.02}, s);
   EXPECT_NEAR(dx[0], 1.057531754731e+00, 1e-12);
@@ -148,22 +157,22 @@ TEST_F(MarinerFixture, PropulsionSetsEffectiveSpeedAndFreezesSurge) {
 }
 
 // Rudder-equivalent inputs (waves) are multiplied by the hull's own KA1/KB1/KC1:
-// eq_rudder_Y = 0.1 alone gives the same sway force as delta = 0.1 but no yaw moment.
+// rudder_equivalent_Y = 0.1 alone gives the same sway force as delta = 0.1 but no yaw moment.
 TEST_F(MarinerFixture, RudderEquivalentInputsUseHullCoefficients) {
-  VesselSignals a, b;
-  a.eq_rudder_Y = 0.1;
+  VesselSignals a = Sig(), b = Sig();
+  a[Slot("rudder_equivalent_Y")] = 0.1;
   b.Y = 0.0027 * 0.1;  // KA1 * 0.1 as a plain force
   auto da = Deriv({0, 0, 0, 1, 0, 0}, a), db = Deriv({0, 0, 0, 1, 0, 0}, b);
   EXPECT_NEAR(da[4], db[4], 1e-15);
   EXPECT_NEAR(da[5], db[5], 1e-15);
-  VesselSignals c, d;
-  c.eq_rudder_N = 0.1;
+  VesselSignals c = Sig(), d = Sig();
+  c[Slot("rudder_equivalent_N")] = 0.1;
   d.N = -0.00126 * 0.1;
   auto dc = Deriv({0, 0, 0, 1, 0, 0}, c), dd = Deriv({0, 0, 0, 1, 0, 0}, d);
   EXPECT_NEAR(dc[4], dd[4], 1e-15);
   EXPECT_NEAR(dc[5], dd[5], 1e-15);
   // At the operating point u = 1 with no inputs the surge equation is in equilibrium.
-  auto d0 = Deriv({0, 0, 0, 1, 0, 0}, VesselSignals{});
+  auto d0 = Deriv({0, 0, 0, 1, 0, 0}, Sig());
   EXPECT_NEAR(d0[3], 0.0, 1e-15);
 }
 
@@ -211,7 +220,7 @@ TEST_F(MarinerFixture, SteadyRudderGains) {
 TEST_F(MarinerFixture, SurgeTimeConstant) {
   // du'/du = -B33/A33; time constant A33/B33 = 0.0085/0.0012 = 7.0833 T (README §8: 7.083,
   // 3 decimals: rounding 5e-4). Linear, so the difference quotient is exact to round-off.
-  VesselSignals s;
+  VesselSignals s = Sig();
   auto d1 = Deriv({0, 0, 0, 1.1, 0, 0}, s), d0 = Deriv({0, 0, 0, 0.9, 0, 0}, s);
   const double slope = (d1[3] - d0[3]) / 0.2;
   EXPECT_NEAR(-1.0 / slope, 7.083, 5e-4);

@@ -21,8 +21,33 @@ TEST(CollisionWarning, RecordedWithItsTimeAndCleared) {
   EXPECT_EQ(r.events[1].what.rfind("collision warning cleared", 0), 0u) << r.events[1].what;
 }
 
+// The warning is the Monitor plugin `collision_warning` (plugins/monitor_collision), no longer
+// built in and on by default: it is switched off by removing the monitor, and a scenario that
+// lists no monitor records no event on the same pass.
 TEST(CollisionWarning, CanBeSwitchedOff) {
-  auto s = helmsman::Scenario::Load(DataPath("collision_pass.yaml"), Host(), {"collision_warning.enabled=false"});
+  auto s = helmsman::Scenario::Load(DataPath("collision_pass.yaml"), Host(), {"monitors=[]"});
+  EXPECT_TRUE(s->monitors().empty());
   auto d = s->AllocateData();
   EXPECT_TRUE(helmsman::Simulate(*s, *d, nullptr).events.empty());
+  // The file as written has the one monitor.
+  auto on = helmsman::Scenario::Load(DataPath("collision_pass.yaml"), Host());
+  ASSERT_EQ(on->monitors().size(), 1u);
+  EXPECT_EQ(on->monitors()[0].type, "collision_warning");
+}
+
+// The thresholds are the monitor's parameters: a narrower ady_L than the 0.03 L offset of the
+// pass gives no warning, a shorter adx_L a later start and an earlier end (|ADX| < 0.5 for
+// 3 < T < 5, with the same one-step tolerance as above).
+TEST(CollisionWarning, ThresholdsAreTheMonitorsParameters) {
+  {
+    auto s = helmsman::Scenario::Load(DataPath("collision_pass.yaml"), Host(), {"monitors[0].ady_L=0.02"});
+    auto d = s->AllocateData();
+    EXPECT_TRUE(helmsman::Simulate(*s, *d, nullptr).events.empty());
+  }
+  auto s = helmsman::Scenario::Load(DataPath("collision_pass.yaml"), Host(), {"monitors[0].adx_L=0.5"});
+  auto d = s->AllocateData();
+  auto r = helmsman::Simulate(*s, *d, nullptr);
+  ASSERT_EQ(r.events.size(), 2u);
+  EXPECT_NEAR(r.events[0].T, 3.04, 0.04 + 1e-9);
+  EXPECT_NEAR(r.events[1].T, 5.0, 0.04 + 1e-9);
 }

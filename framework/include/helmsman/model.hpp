@@ -4,7 +4,7 @@
 //
 // Conventions (helmsman/units.hpp states the unit convention once):
 //  * time T is nondimensional, T = t u1 / L; lengths are in ship lengths L;
-//    speeds in units of u1 (u = 1 is 15 kt for the Mariner); r = dpsi/dT.
+//    speeds in units of u1 (u = 1 is the hull's reference speed); r = dpsi/dT.
 //  * earth frame: x north, y east; psi clockwise from north (positive = starboard turn);
 //    v positive to starboard; rudder angles in the SNAME sense (positive = trailing edge to
 //    port = turns the ship to port); plugins whose published equations use the other sign

@@ -182,7 +182,7 @@ class ScenarioData {
   WorldView World() const;
   // Sets a tunable parameter of this run only (before Simulate()): `path` is
   // "guidance[i].<name>" with <name> one of that law's Tunables() (the law's `id:` may stand
-  // for i: "guidance[hdgras_autopilot].DD"). ConfigError listing the known tunables otherwise.
+  // for i: "guidance[my_autopilot].Kp"). ConfigError listing the known tunables otherwise.
   void SetTunable(const std::string& path, double v);
   // Every tunable path of the scenario, "guidance[i].<name>".
   std::vector<std::string> TunablePaths() const;

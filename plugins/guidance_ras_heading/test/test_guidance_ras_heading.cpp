@@ -8,6 +8,7 @@
 #include <string>
 
 #include "hdgras.hpp"
+#include "helmsman/channels.hpp"
 #include "helmsman/config.hpp"
 #include "helmsman/errors.hpp"
 #include "helmsman/geometry.hpp"
@@ -354,10 +355,19 @@ struct HdgrasPlugin : ::testing::Test {
     c.time_scale_s = kLUC;
     return c;
   }
+  // The vessel's commands: the one the law writes (rudder_deg), and a speed command it
+  // does not declare, unset (NaN), to show that it never touches it.
+  helmsman::StandaloneChannels chans{{}, {}};
   std::unique_ptr<helmsman::GuidanceLaw> Make(const std::string& yaml) {
     auto node = helmsman::ConfigNode::LoadString(yaml, "guidance.yaml");
     auto law = MakeHdgrasAutopilot(node, Ctx());
     node.CheckAllKeysUsed();
+    const auto written = law->CommandsWritten();
+    EXPECT_EQ(written.size(), 1u);
+    EXPECT_EQ(written.at(0).name, "rudder_deg");
+    chans = helmsman::StandaloneChannels(written, {});
+    chans.Add({{"speed", "u1", std::nan("")}}, {});
+    law->Connect(chans);
     return law;
   }
   helmsman::WorldView World(double T) {
@@ -367,25 +377,25 @@ struct HdgrasPlugin : ::testing::Test {
     w.T = T;
     w.vessels = {helmsman::VesselInfo{&hull, ka}, helmsman::VesselInfo{&hull, kb}};
     w.names = {"A", "B"};
-    w.rudder_deg = {0, 0};
     return w;
   }
   // Update at T; returns the held command.
   double Update(const helmsman::GuidanceLaw& law, helmsman::RunMemory* m, double T = 0.0) {
     auto w = World(T);
     helmsman::GuidanceContext c{T, w, 1, meas, channels};
-    helmsman::Commands cmd;
+    helmsman::Commands cmd = chans.MakeCommands();
     law.Update(c, m, cmd);
-    EXPECT_TRUE(std::isnan(cmd.speed));  // never touches the speed
-    return cmd.rudder_deg;
+    EXPECT_TRUE(std::isnan(cmd[chans.Command("speed")]));  // never touches the speed
+    return cmd[chans.Command("rudder_deg")];
   }
   double Continuous(const helmsman::GuidanceLaw& law, const helmsman::RunMemory* m, double T = 0.0) {
     auto w = World(T);
     helmsman::GuidanceContext c{T, w, 1, meas, channels};
-    helmsman::Commands cmd;
-    cmd.rudder_deg = 123.0;
+    helmsman::Commands cmd = chans.MakeCommands();
+    cmd[chans.Command("rudder_deg")] = 123.0;
     law.EvaluateContinuous(c, m, cmd);
-    return cmd.rudder_deg;
+    EXPECT_TRUE(std::isnan(cmd[chans.Command("speed")]));  // never touches the speed
+    return cmd[chans.Command("rudder_deg")];
   }
   std::vector<double> Rec(const helmsman::GuidanceLaw& law, const helmsman::RunMemory* m) {
     std::vector<double> v(law.RecordColumns().names.size(), -999.0);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "helmsman/channels.hpp"
 #include "helmsman/config.hpp"
 #include "helmsman/errors.hpp"
 #include "ras_speed.hpp"
@@ -26,9 +27,23 @@ BuildContext Ctx() {
   return c;
 }
 
+// B's commands: a rudder command the law does not write, then the speed command it writes
+// (unset, NaN, until something writes it).
+const StandaloneChannels& Chans() {
+  static const StandaloneChannels ch({{"rudder_deg", "deg", 0.0}, {"speed", "u1", std::nan("")}}, {});
+  return ch;
+}
+std::size_t Speed() { return Chans().Command("speed"); }
+std::size_t Rudder() { return Chans().Command("rudder_deg"); }
+Commands NewCommands() { return Chans().MakeCommands(); }
+
 std::unique_ptr<RasSpeed> Make(const std::string& yaml, const BuildContext& ctx = Ctx()) {
   ConfigNode n = ConfigNode::LoadString(yaml, "test.yaml");
   auto g = MakeRasSpeed(n, ctx);
+  const auto written = g->CommandsWritten();
+  EXPECT_EQ(written.size(), 1u);
+  EXPECT_EQ(written.at(0).name, "speed");
+  g->Connect(Chans());
   return std::unique_ptr<RasSpeed>(static_cast<RasSpeed*>(g.release()));
 }
 
@@ -50,7 +65,6 @@ struct World {
     w.T = T;
     w.vessels = {VesselInfo{nullptr, a}, VesselInfo{nullptr, b}};
     w.names = {"A", "B"};
-    w.rudder_deg = {0, 0};
   }
   GuidanceContext Ctx(double T) const { return GuidanceContext{T, w, 1, meas, channels}; }
 };
@@ -172,11 +186,11 @@ TEST(RasSpeedLaw, UpdateAndContinuousPartWriteTheSpeedCommand) {
   auto g = Make("{law: spdrec, reference: A, SW: 0.8}");  // s = 0.4
   auto m = g->AllocateMemory();
   World w(At(0, 0), At(-1.1, 0.2));
-  Commands cmd;
-  cmd.rudder_deg = 3.0;
+  Commands cmd = NewCommands();
+  cmd[Rudder()] = 3.0;
   g->Update(w.Ctx(0), m.get(), cmd);
-  EXPECT_EQ(cmd.speed, 1.5);
-  EXPECT_EQ(cmd.rudder_deg, 3.0);  // the law owns the speed only
+  EXPECT_EQ(cmd[Speed()], 1.5);
+  EXPECT_EQ(cmd[Rudder()], 3.0);  // the law owns the speed only
   double rec[4];
   g->Record(m.get(), rec);
   EXPECT_NEAR(rec[0], -1.1, 1e-15);
@@ -187,13 +201,13 @@ TEST(RasSpeedLaw, UpdateAndContinuousPartWriteTheSpeedCommand) {
   World w2(At(0, 0), At(-0.2, 0.2));
   Commands c2 = cmd;
   g->EvaluateContinuous(w2.Ctx(0.02), m.get(), c2);
-  EXPECT_DOUBLE_EQ(c2.speed, 1.1);
+  EXPECT_DOUBLE_EQ(c2[Speed()], 1.1);
   g->Record(m.get(), rec);
   EXPECT_EQ(rec[3], 1.5);
   // Before any Update (the framework's first evaluation at T = 0) it works too.
   auto fresh = g->AllocateMemory();
   g->EvaluateContinuous(w2.Ctx(0), fresh.get(), c2);
-  EXPECT_DOUBLE_EQ(c2.speed, 1.1);
+  EXPECT_DOUBLE_EQ(c2[Speed()], 1.1);
   double rec0[4];
   g->Record(fresh.get(), rec0);
   EXPECT_TRUE(std::isnan(rec0[0]));
@@ -210,35 +224,35 @@ TEST(RasSpeedLaw, V30OffsetSwitchesAtTheFirstSampleAfter450s) {
   long first = -1;
   for (long k = 0; k <= 600; ++k) {
     const double T = k * h;
-    Commands cmd;
+    Commands cmd = NewCommands();
     g->Update(w.Ctx(T), m.get(), cmd);
     double rec[4];
     g->Record(m.get(), rec);
     if (kLuc * T > 450.0) {
       if (first < 0) first = k;
       EXPECT_EQ(rec[1], 0.1) << "T = " << T;
-      EXPECT_DOUBLE_EQ(cmd.speed, 1.05) << "T = " << T;  // e = 0 - 0.1: linear, 1 + 0.1*0.5
+      EXPECT_DOUBLE_EQ(cmd[Speed()], 1.05) << "T = " << T;  // e = 0 - 0.1: linear, 1 + 0.1*0.5
     } else {
       EXPECT_EQ(rec[1], 0.0) << "T = " << T;
-      EXPECT_EQ(cmd.speed, 1.0) << "T = " << T;  // alongside, XOFS = 0: dead zone
+      EXPECT_EQ(cmd[Speed()], 1.0) << "T = " << T;  // alongside, XOFS = 0: dead zone
     }
   }
   EXPECT_EQ(first, 540);  // T = 21.60 (ATIME 450.31 s); T = 21.56 is ATIME 449.48 s
   EXPECT_LT(kLuc * 539 * h, 450.0);
   // The continuous part uses the XOFS the last Update left (the DSL DYNAMIC once per step):
   auto m2 = g->AllocateMemory();
-  Commands c;
+  Commands c = NewCommands();
   g->Update(w.Ctx(21.56), m2.get(), c);
   g->EvaluateContinuous(w.Ctx(21.59), m2.get(), c);  // a stage past 450 s, same step
-  EXPECT_EQ(c.speed, 1.0);
+  EXPECT_EQ(c[Speed()], 1.0);
   g->Update(w.Ctx(21.60), m2.get(), c);
   g->EvaluateContinuous(w.Ctx(21.62), m2.get(), c);
-  EXPECT_DOUBLE_EQ(c.speed, 1.05);
+  EXPECT_DOUBLE_EQ(c[Speed()], 1.05);
   // offset_switch_s is configurable; the switch is sticky.
   auto e = Make("{law: spdofc, reference: A, SW: 0.8, XOFSD: -0.1, offset_switch_s: 100}");
   auto m3 = e->AllocateMemory();
   e->Update(w.Ctx(4.8), m3.get(), c);   // 100.07 s
-  EXPECT_DOUBLE_EQ(c.speed, 0.95);
+  EXPECT_DOUBLE_EQ(c[Speed()], 0.95);
   EXPECT_EQ(e->OffsetAt(4.79, -0.1), -0.1);
   EXPECT_EQ(e->OffsetAt(4.79, 0.0), 0.0);
   // laws without an offset never switch

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "helmsman/channels.hpp"
 #include "helmsman/config.hpp"
 #include "helmsman/errors.hpp"
 #include "helmsman/geometry.hpp"
@@ -21,11 +22,23 @@ const double kPi = 3.14159265358979323846;
 const std::string kSrc = HELMSMAN_SOURCE_DIR;
 const std::string kMariner = kSrc + "/hulls/mariner_nonlinear/mariner_nonlinear.yaml";
 
+// The signals a hull reads (the thesis hull signals, plugins/linear_3dof/hull_signals.hpp),
+// laid out alone and connected, as the scenario loader connects them.
+StandaloneChannels ConnectHull(Hull& h) {
+  StandaloneChannels ch({}, h.SignalsRead());
+  h.Connect(ch);
+  return ch;
+}
+
 // Loads a hull file the way framework/src/scenario.cpp does, but builds the class directly.
 struct Loaded {
   ConfigNode root;
   HullContext ctx;
   std::unique_ptr<Nonlinear3Dof> hull;
+  StandaloneChannels ch{{}, {}};
+  // Signals at their initial values (all 0), and the slot of a named one.
+  VesselSignals Sig() const { return ch.MakeSignals(); }
+  std::size_t Slot(const char* name) const { return ch.Signal(name); }
 };
 Loaded LoadNonlinear(const std::string& path) {
   Loaded l;
@@ -39,6 +52,7 @@ Loaded LoadNonlinear(const std::string& path) {
                       n.Number("speed_kt"), n.Number("time_scale_s")};
   EXPECT_NEAR(l.ctx.geometry.length_ft, l.ctx.length_ft, 1e-9 * l.ctx.length_ft);
   l.hull = std::make_unique<Nonlinear3Dof>(l.ctx);
+  l.ch = ConnectHull(*l.hull);
   l.root.CheckAllKeysUsed();
   return l;
 }
@@ -101,11 +115,13 @@ void MarinerM(const double* x, double delta, double* xdot) {
 struct TurnResult {
   double diameter_L, tactical_L, advance_L, speed_ratio, r_ss;
 };
-TurnResult Turn(const Hull& h, double delta_cmd, double rate, double dT, double T_end) {
+TurnResult Turn(const Hull& h, const StandaloneChannels& ch, double delta_cmd, double rate, double dT,
+                double T_end) {
   double x[6] = {0, 0, 0, 1, 0, 0};
+  const std::size_t rudder = ch.Signal("rudder_rad");
   auto f = [&](double T, const double* s, double* ds) {
-    VesselSignals sig;
-    sig.rudder_rad = std::copysign(std::min(std::fabs(delta_cmd), rate * T), delta_cmd);
+    VesselSignals sig = ch.MakeSignals();
+    sig[rudder] = std::copysign(std::min(std::fabs(delta_cmd), rate * T), delta_cmd);
     h.Derivatives(T, s, sig, ds);
   };
   double k1[6], k2[6], k3[6], k4[6], t[6];
@@ -224,8 +240,8 @@ TEST(NonlinearMariner, MatchesMarinerMTranscription) {
     MarinerM(s, s[3], ref);
     double x[6] = {0.3, -0.2, 0.7, 1 + s[0] / U0, s[1] / U0, s[2] * L / U0};
     double dx[6];
-    VesselSignals sig;
-    sig.rudder_rad = s[3];
+    VesselSignals sig = l.Sig();
+    sig[l.Slot("rudder_rad")] = s[3];
     l.hull->Derivatives(0, x, sig, dx);
     // du/dT = udot L/U0^2, dv/dT = vdot L/U0^2, dr/dT = rdot L^2/U0^2
     EXPECT_NEAR(dx[3], ref[0] * L / (U0 * U0), 1e-12 + 1e-10 * std::fabs(dx[3]));
@@ -248,8 +264,8 @@ TEST(NonlinearMariner, HandComputedAtOperatingPoint) {
   const double m22 = 1546e-5, m33 = 83e-5, m23 = 798e-5 * -0.023 + 9.354e-5, m32 = 798e-5 * -0.023 - 4.646e-5;
   const double det = m22 * m33 - m23 * m32;
   double x[6] = {0, 0, 0, 1, 0, 0}, dx[6];
-  VesselSignals s;
-  s.rudder_rad = d;
+  VesselSignals s = l.Sig();
+  s[l.Slot("rudder_rad")] = d;
   l.hull->Derivatives(0, x, s, dx);
   EXPECT_NEAR(dx[3], X / 840e-5, 1e-14);
   EXPECT_NEAR(dx[4], (m33 * Y - m23 * N) / det, 1e-12);
@@ -280,8 +296,8 @@ TEST(NonlinearMariner, ForceJacobianMatchesFiniteDifferences) {
   }
   // Mass-matrix consistency at a turning state.
   double x[6] = {0, 0, 0, 0.8, 0.1, -0.3}, dx[6];
-  VesselSignals s;
-  s.rudder_rad = 0.4;
+  VesselSignals s = l.Sig();
+  s[l.Slot("rudder_rad")] = 0.4;
   l.hull->Derivatives(0, x, s, dx);
   const auto p = e.ToPrime(0.8, 0.1, -0.3);
   const auto f = e.Forces(p, 0.4);
@@ -320,14 +336,24 @@ TEST(NonlinearLinearLimit, EqualsLinear3DofOnThesisCoefficients) {
   HullContext lctx{&lin_root, LoadHullGeometry(lin_root.Path("geometry")), 527.8, 15.0, 20.84765};
   auto lin = host.registry().GetHull("linear_3dof", lin_root.Child("model"))(lctx);
   Loaded nl = LoadNonlinear(std::string(NONLINEAR_TEST_DIR) + "/linear_limit.yaml");
+  // One layout for both hulls: they read the same signals.
+  StandaloneChannels ch = ConnectHull(*lin);
+  ch.Add({}, nl.hull->SignalsRead());
+  nl.hull->Connect(ch);
+  auto slot = [&](const char* name) { return ch.Signal(name); };
   const double xs[][6] = {{0, 0, 0, 1, 0, 0}, {1, 2, 0.3, 0.9, 0.05, -0.02}, {-3, 4, -1, 1.2, -0.1, 0.3}};
   for (const auto& x : xs) {
     for (int variant = 0; variant < 4; ++variant) {
-      VesselSignals s;
-      s.rudder_rad = 0.2 - 0.1 * variant;
+      VesselSignals s = ch.MakeSignals();
+      s[slot("rudder_rad")] = 0.2 - 0.1 * variant;
       if (variant >= 1) { s.X = 1e-4; s.Y = -2e-4; s.N = 3e-5; }
-      if (variant >= 2) { s.eq_rudder_X = 0.01; s.eq_rudder_Y = -0.03; s.eq_rudder_N = 0.02; s.speed_offset = 0.05; }
-      if (variant == 3) { s.speed_set = true; s.speed_u = 0.7; }
+      if (variant >= 2) {
+        s[slot("rudder_equivalent_X")] = 0.01;
+        s[slot("rudder_equivalent_Y")] = -0.03;
+        s[slot("rudder_equivalent_N")] = 0.02;
+        s[slot("surge_speed_offset")] = 0.05;
+      }
+      if (variant == 3) { s[slot("surge_speed_set")] = 1.0; s[slot("surge_speed_u")] = 0.7; }
       double a[6], b[6];
       lin->Derivatives(0, x, s, a);
       nl.hull->Derivatives(0, x, s, b);
@@ -348,8 +374,8 @@ TEST(NonlinearMariner, TurningCircle35DegConverges) {
   const double rate = 5 * kPi / 180 * LUC;  // rad per T
   for (double sign : {-1.0, 1.0}) {
     const double d = sign * 35 * kPi / 180;
-    TurnResult a = Turn(*l.hull, d, rate, 0.05, 400);
-    TurnResult b = Turn(*l.hull, d, rate, 0.025, 400);
+    TurnResult a = Turn(*l.hull, l.ch, d, rate, 0.05, 400);
+    TurnResult b = Turn(*l.hull, l.ch, d, rate, 0.025, 400);
     std::printf("delta %+.0f deg: steady D/L %.4f (dT/2: %.4f), tactical %.4f, advance %.4f, U/U0 %.4f, r' %.4f\n",
                 d * 180 / kPi, a.diameter_L, b.diameter_L, b.tactical_L, b.advance_L, b.speed_ratio,
                 b.r_ss / b.speed_ratio);
@@ -382,9 +408,10 @@ TEST(NonlinearPlugin, RegistersAndBuildsMariner) {
   ConfigNode root = ConfigNode::LoadFile(kMariner);
   HullContext ctx{&root, direct.ctx.geometry, direct.ctx.length_ft, direct.ctx.speed_kt, direct.ctx.time_scale_s};
   auto hull = host.registry().GetHull("nonlinear_3dof", root.Child("model"))(ctx);
+  StandaloneChannels ch = ConnectHull(*hull);
   double x[6] = {0, 0, 0.1, 0.9, 0.05, 0.1}, a[6], b[6];
-  VesselSignals s;
-  s.rudder_rad = -0.3;
+  VesselSignals s = ch.MakeSignals();
+  s[ch.Signal("rudder_rad")] = -0.3;
   hull->Derivatives(0, x, s, a);
   direct.hull->Derivatives(0, x, s, b);
   for (int i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(a[i], b[i]);

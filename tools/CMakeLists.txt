@@ -30,6 +30,25 @@ if(HELMSMAN_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeL
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+# Sweeps and Monte Carlo campaigns (helmsman sweep; tools/sweep/README.md), on threads and,
+# when OpenMPI and Boost.MPI are installed (tools/setup installs them), on MPI ranks.
+add_library(helmsman_sweep STATIC sweep/sweep.cpp)
+target_include_directories(helmsman_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sweep)
+target_link_libraries(helmsman_sweep PUBLIC helmsman_core helmsman_optimize Boost::filesystem)
+target_sources(helmsman PRIVATE sweep_cmd.cpp)
+target_link_libraries(helmsman PRIVATE helmsman_sweep)
+find_package(MPI COMPONENTS CXX QUIET)
+find_package(Boost 1.74 QUIET COMPONENTS mpi serialization)
+if(MPI_CXX_FOUND AND Boost_MPI_FOUND)
+  target_compile_definitions(helmsman PRIVATE HELMSMAN_WITH_MPI=1)
+  target_link_libraries(helmsman PRIVATE Boost::mpi MPI::MPI_CXX)
+  set(HELMSMAN_WITH_MPI ON CACHE INTERNAL "helmsman sweep runs under mpirun")
+  message(STATUS "helmsman sweep: MPI (Boost.MPI over ${MPI_CXX_LIBRARY_VERSION_STRING})")
+else()
+  set(HELMSMAN_WITH_MPI OFF CACHE INTERNAL "helmsman sweep runs under mpirun")
+  message(STATUS "helmsman sweep: no MPI found (threads only); install libboost-mpi-dev openmpi-bin")
+endif()
+
 # Standard manoeuvres: metrics, IMO check, helmsman manoeuvre (tools/manoeuvre/README.md).
 add_library(helmsman_manoeuvre STATIC manoeuvre/manoeuvre_metrics.cpp manoeuvre/manoeuvre_run.cpp manoeuvre/approach.cpp)
 target_include_directories(helmsman_manoeuvre PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/manoeuvre)

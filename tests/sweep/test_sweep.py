@@ -1,0 +1,172 @@
+#!/usr/bin/env python3
+"""helmsman sweep end to end (tests/sweep): the thesis studies against their single runs,
+1 thread vs 2 threads vs 2 MPI ranks (identical rows but the wall time), resume after
+--stop-after and after SIGKILL (one row per case, identical table), a changed sweep refused,
+and bad sweep files reported at file:line:col. Standard library only (Debian's python3).
+
+  test_sweep.py HELMSMAN [MPIRUN]
+"""
+import csv
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(os.path.dirname(HERE))
+HELMSMAN = os.path.abspath(sys.argv[1])
+MPIRUN = sys.argv[2] if len(sys.argv) > 2 and sys.argv[2] else shutil.which("mpirun")
+TMP = tempfile.mkdtemp(prefix="helmsman_sweep_test_")
+passed, failed = 0, 0
+
+
+def check(name, cond, detail=""):
+    global passed, failed
+    if cond:
+        passed += 1
+        print("ok   " + name)
+    else:
+        failed += 1
+        print("FAIL " + name + ("\n     " + detail if detail else ""))
+
+
+def sweep(path, out, *extra, ok_codes=(0,)):
+    p = subprocess.run([HELMSMAN, "sweep", path, "--out", out, "-q"] + list(extra), stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, text=True, cwd=TOP, timeout=600)
+    if p.returncode not in ok_codes:
+        raise RuntimeError("sweep %s failed (%d): %s%s" % (path, p.returncode, p.stdout, p.stderr))
+    return p
+
+
+def rows(out):
+    """results.csv rows without the wall time (the last column)."""
+    with open(os.path.join(out, "results.csv")) as f:
+        return [line.rstrip("\n").rsplit(",", 1)[0] for line in f]
+
+
+def close(a, b, rel=1e-9):
+    a, b = float(a), float(b)
+    return abs(a - b) <= rel * max(abs(a), abs(b), 1e-12)
+
+
+# 1. Table III-3: each case equals its single run (the CSV holds 10 significant digits).
+t3 = os.path.join(TMP, "t3")
+sweep("configs/sweeps/table_III_3.yaml", t3)
+res = list(csv.DictReader(open(os.path.join(t3, "results.csv"))))
+check("table III-3: six cases, all ok", len(res) == 6 and all(r["status"] == "ok" for r in res))
+for i in range(6):
+    run = os.path.join(TMP, "run%d" % (i + 1))
+    subprocess.run([HELMSMAN, "run", "configs/uhrin1976/program06_table_III_3_run%d.yaml" % (i + 1), "--out", run, "-q"],
+                   cwd=TOP, check=True, stdout=subprocess.DEVNULL)
+    last = list(csv.DictReader(open(os.path.join(run, "timeseries.csv"))))[-1]
+    for c in ("rel.A.B.ADX", "rel.A.B.ADY", "B.psi_deg", "B.u"):
+        check("table III-3 case %d %s = run %d" % (i, c, i + 1), close(res[i]["final." + c], last[c]),
+              "%s vs %s" % (res[i]["final." + c], last[c]))
+
+# 2. Program #7 grid: the sea-state files of the thesis are cases of it.
+p7 = os.path.join(TMP, "p7t2")
+sweep("configs/sweeps/program07_sea_states.yaml", p7, "--threads", "2")
+res = list(csv.DictReader(open(os.path.join(p7, "results.csv"))))
+for r in res:
+    wl, wd, wf = float(r["vessels[1].forces[0].WL"]), float(r["vessels[1].forces[0].WD_deg"]), float(r["vessels[1].forces[0].WFMA"])
+    name = "program07_sea_WL%sp%d_WD%s15_WFMA0p%s.yaml" % (int(wl), round(10 * (wl - int(wl))), "m" if wd < 0 else "p",
+                                                            "05685" if wf < 0.1 else "1137")
+    f = os.path.join(TOP, "configs/uhrin1976", name)
+    if not os.path.exists(f):
+        continue
+    run = os.path.join(TMP, name)
+    subprocess.run([HELMSMAN, "run", f, "--out", run, "-q"], cwd=TOP, check=True, stdout=subprocess.DEVNULL)
+    last = list(csv.DictReader(open(os.path.join(run, "timeseries.csv"))))[-1]
+    check("program 7 %s ADY = single run" % name, close(r["final.rel.A.B.ADY"], last["rel.A.B.ADY"]))
+
+# 3. 1 thread == 2 threads == 2 MPI ranks, byte for byte but the wall time.
+p71 = os.path.join(TMP, "p7t1")
+sweep("configs/sweeps/program07_sea_states.yaml", p71, "--threads", "1")
+check("program 7: 1 thread == 2 threads", rows(p71) == rows(p7))
+if MPIRUN:
+    pm = os.path.join(TMP, "p7mpi")
+    p = subprocess.run([MPIRUN, "--allow-run-as-root", "--oversubscribe", "-n", "2", HELMSMAN, "sweep",
+                        "configs/sweeps/program07_sea_states.yaml", "--out", pm, "-q"], cwd=TOP, stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, text=True, timeout=600)
+    check("mpirun -n 2 exits 0", p.returncode == 0, p.stderr[-2000:])
+    if p.returncode == 0:
+        check("program 7: 2 MPI ranks == 1 thread", rows(pm) == rows(p71))
+        journals = os.listdir(os.path.join(pm, "journal"))
+        check("two ranks wrote journals", sum(j.startswith("rank") for j in journals) == 2, str(journals))
+else:
+    print("skip MPI: no mpirun")
+
+# 4. Resume after --stop-after (exit 130), then to the same table as an uninterrupted run.
+mc_full = os.path.join(TMP, "rob_full")
+sweep("configs/sweeps/ras_robustness_map.yaml", mc_full, "--threads", "2")
+part = os.path.join(TMP, "rob_part")
+p = sweep("configs/sweeps/ras_robustness_map.yaml", part, "--threads", "1", "--stop-after", "5", ok_codes=(130,))
+check("stopped early: exit 130 and a partial table", p.returncode == 130 and len(rows(part)) == 1 + 5)
+sweep("configs/sweeps/ras_robustness_map.yaml", part, "--threads", "2")
+check("resumed: the same table as the uninterrupted run", rows(part) == rows(mc_full))
+
+# 5. SIGKILL in the middle, then resume: one row per case, identical table.
+killed = os.path.join(TMP, "rob_killed")
+proc = subprocess.Popen([HELMSMAN, "sweep", "configs/sweeps/ras_robustness_map.yaml", "--out", killed, "-q", "--threads", "1"],
+                        cwd=TOP, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+jdir = os.path.join(killed, "journal")
+deadline = time.time() + 120
+while time.time() < deadline:
+    n = 0
+    if os.path.isdir(jdir):
+        for j in os.listdir(jdir):
+            if j.endswith(".csv"):
+                n += sum(1 for _ in open(os.path.join(jdir, j)))
+    if n >= 7 or proc.poll() is not None:
+        break
+    time.sleep(0.01)
+proc.send_signal(signal.SIGKILL)
+proc.wait()
+check("killed before the end", not os.path.exists(os.path.join(killed, "results.csv")))
+sweep("configs/sweeps/ras_robustness_map.yaml", killed, "--threads", "2")
+r = rows(killed)
+idx = [line.split(",", 1)[0] for line in r[1:]]
+check("after SIGKILL: one row per case", idx == [str(i) for i in range(42)], str(idx[:10]))
+check("after SIGKILL: the same table", r == rows(mc_full))
+
+# 6. A changed sweep file is refused for an existing journal.
+changed = os.path.join(TMP, "changed.yaml")
+with open(os.path.join(TOP, "configs/sweeps/ras_robustness_map.yaml")) as f:
+    text = f.read().replace("[2.0, 3.0,", "[2.5, 3.0,")
+with open(changed, "w") as f:
+    f.write(text.replace("../uhrin1976/", os.path.join(TOP, "configs/uhrin1976") + "/"))
+p = subprocess.run([HELMSMAN, "sweep", changed, "--out", part, "-q"], cwd=TOP, stdout=subprocess.PIPE,
+                   stderr=subprocess.PIPE, text=True)
+check("changed sweep refused (exit 1, reason)", p.returncode == 1 and "changed since" in p.stderr, p.stderr)
+
+# 7. Bad sweep files: file:line:col errors, exit 1, no output directory.
+bad = {
+    "unknown key": ("sweep: b\nscenario: %s\ndesign: {type: grid, parameters: {time.dt_T: [0.04]}}\nmetrics: {final: [A.x_L]}\nsed: 1\n",
+                    ":5:1: error: "),
+    "bad design type": ("sweep: b\nscenario: %s\ndesign: {type: gird}\nmetrics: {final: [A.x_L]}\n", ":3:16: error: design.type"),
+    "no such column": ("sweep: b\nscenario: %s\ndesign: {type: grid, parameters: {time.dt_T: [0.04]}}\nmetrics: {final: [A.nosuch]}\n",
+                       ":4:19: error: metrics.final[0]: the scenario records no column 'A.nosuch'"),
+    "not a --set path": ("sweep: b\nscenario: %s\ndesign:\n  type: grid\n  parameters:\n    vessels[0].nosuch: [1]\nmetrics: {final: [A.x_L]}\n",
+                         ":4:3: error: design: case 0 does not load"),
+    "empty grid values": ("sweep: b\nscenario: %s\ndesign: {type: grid, parameters: {time.dt_T: []}}\nmetrics: {final: [A.x_L]}\n",
+                          "error: design.parameters.time.dt_T: is empty"),
+    "alias bomb": ("a: &a [x, x, x, x, x, x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a]\nc: &c [*b, *b, *b, *b, *b, *b, *b, *b]\n"
+                   "d: &d [*c, *c, *c, *c, *c, *c, *c, *c]\ne: [*d, *d, *d, *d, *d, *d, *d, *d]\nsweep: b\nscenario: %s\n", "error"),
+}
+ref = os.path.join(TOP, "configs/uhrin1976/reference_turn.yaml")
+for name, (text, expect) in bad.items():
+    f = os.path.join(TMP, "bad.yaml")
+    with open(f, "w") as fh:
+        fh.write(text % ref)
+    out = os.path.join(TMP, "bad_out")
+    p = subprocess.run([HELMSMAN, "sweep", f, "--out", out, "-q"], cwd=TOP, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       text=True, timeout=30)
+    check("bad sweep file (%s): exit 1 with '%s'" % (name, expect), p.returncode == 1 and expect in p.stderr, p.stderr)
+    check("bad sweep file (%s): no output" % name, not os.path.exists(out))
+
+shutil.rmtree(TMP, ignore_errors=True)
+print("%d passed, %d failed" % (passed, failed))
+sys.exit(1 if failed else 0)

@@ -14,6 +14,10 @@
 // --stop-after N stops (as an interruption, exit 130) after N new evaluations: for tests.
 #include <boost/filesystem.hpp>
 #include <boost/program_options.hpp>
+#include <functional>
+#include <random>
+
+#include "helmsman/random.hpp"
 #include <unistd.h>
 
 #include <chrono>
@@ -151,16 +155,98 @@ std::string Json(const optimize::Spec& s, const Optimizer& opt, const OptimResul
   return j.str();
 }
 
+// --restarts N: N independent runs of the optimiser, the first from the file's start point,
+// the others from start points drawn uniformly in the bounds (helmsman/random.hpp StreamSeed of
+// --seed and the restart index, so the same command gives the same starts). Each run's
+// candidates are evaluated in parallel threads as usual. Writes DIR/restarts.csv (one row per
+// restart: start, best point, cost, evaluations) and DIR/best.json (the best of all, with the
+// spread of the optima). Restarts do not resume from a checkpoint.
+int RunRestarts(const optimize::Spec& spec, Optimizer& opt, const optimize::Objective& obj, const std::string& out,
+                int restarts, std::uint64_t seed, bool quiet) {
+  OutputDir dir(out);
+  std::ostringstream csv;
+  csv << std::setprecision(17) << "restart";
+  for (const auto& q : spec.params) csv << ",start." << q.name;
+  for (const auto& q : spec.params) csv << ",best." << q.name;
+  csv << ",cost,evaluations,reason\n";
+  std::vector<OptimResult> results;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < restarts; ++k) {
+    OptimProblem p = obj.Problem();
+    if (k > 0) {
+      std::mt19937_64 g(random::StreamSeed(seed, static_cast<std::uint64_t>(k)));
+      for (std::size_t i = 0; i < p.start.size(); ++i)
+        p.start[i] = p.lower[i] + static_cast<double>(g() >> 11) * (1.0 / 9007199254740992.0) * (p.upper[i] - p.lower[i]);
+    }
+    p.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<double>& f) {
+      obj.EvaluateBatch(xs, f);
+      if (g_stop) throw Interrupted{"signal"};
+    };
+    OptimResult r;
+    try {
+      r = opt.Minimize(p);
+    } catch (const Interrupted&) {
+      std::cerr << spec.name << ": interrupted at restart " << k << "; restarts do not resume\n";
+      return 130;
+    }
+    csv << k;
+    for (double v : p.start) csv << "," << v;
+    for (double v : r.x) csv << "," << v;
+    csv << "," << r.f << "," << r.evaluations << "," << r.reason << "\n";
+    if (!quiet) std::cerr << spec.name << ": restart " << k + 1 << "/" << restarts << ": cost " << r.f << "\n";
+    results.push_back(r);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < results.size(); ++k)
+    if (results[k].f < results[best].f) best = k;
+  // the spread of the optima: cost and every parameter, min / max / standard deviation
+  auto spread = [&](const std::function<double(const OptimResult&)>& get) {
+    double lo = INFINITY, hi = -INFINITY, m = 0, v = 0;
+    for (const auto& r : results) {
+      const double x = get(r);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+      m += x;
+    }
+    m /= static_cast<double>(results.size());
+    for (const auto& r : results) v += (get(r) - m) * (get(r) - m);
+    std::ostringstream o;
+    o << std::setprecision(17) << "{\"min\": " << lo << ", \"max\": " << hi << ", \"mean\": " << m
+      << ", \"sd\": " << std::sqrt(v / std::max<double>(1.0, static_cast<double>(results.size()) - 1)) << "}";
+    return o.str();
+  };
+  std::ostringstream j;
+  j << std::setprecision(17) << "{\n  \"optimization\": \"" << JsonEscape(spec.name) << "\",\n  \"restarts\": " << restarts
+    << ",\n  \"seed\": " << seed << ",\n  \"best_restart\": " << best << ",\n  \"cost\": " << results[best].f
+    << ",\n  \"best\": {";
+  for (std::size_t i = 0; i < spec.params.size(); ++i)
+    j << (i ? ", " : "") << "\"" << JsonEscape(spec.params[i].name) << "\": " << results[best].x[i];
+  j << "},\n  \"spread\": {\"cost\": " << spread([](const OptimResult& r) { return r.f; });
+  for (std::size_t i = 0; i < spec.params.size(); ++i)
+    j << ", \"" << JsonEscape(spec.params[i].name) << "\": " << spread([i](const OptimResult& r) { return r.x[i]; });
+  j << "},\n  \"wall_time_s\": " << wall << "\n}\n";
+  dir.Create();
+  WriteFileAtomic((fs::path(out) / "restarts.csv").string(), csv.str());
+  WriteFileAtomic((fs::path(out) / "best.json").string(), j.str());
+  dir.Keep();
+  if (!quiet)
+    std::cout << spec.name << ": best of " << restarts << " restarts: cost " << std::setprecision(10) << results[best].f
+              << " (restart " << best << "); wrote " << out << "/restarts.csv and " << out << "/best.json\n";
+  return 0;
+}
+
 }  // namespace
 
 int CmdOptimize(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs, bool quiet) {
   po::options_description od("optimize");
   std::string out;
   std::vector<std::string> files;
-  int threads = 0;
+  int threads = 0, restarts = 1;
   long stop_after = 0;
+  double seed = 1975;
   od.add_options()("out", po::value(&out))("threads", po::value(&threads))("stop-after", po::value(&stop_after))(
-      "file", po::value(&files));
+      "restarts", po::value(&restarts))("seed", po::value(&seed))("file", po::value(&files));
   po::positional_options_description pos;
   pos.add("file", -1);
   po::variables_map vm;
@@ -168,6 +254,9 @@ int CmdOptimize(const std::vector<std::string>& args, const std::vector<std::str
   po::notify(vm);
   if (files.size() != 1) throw po::error("optimize needs exactly one OPT.yaml");
   if (threads < 0 || stop_after < 0) throw po::error("--threads and --stop-after must be >= 0");
+  if (restarts < 1 || restarts > 100000) throw po::error("--restarts must be in 1..100000");
+  if (!(seed >= 0 && seed < 9e15) || seed != std::floor(seed)) throw po::error("--seed must be a whole number >= 0");
+  if (restarts > 1 && stop_after > 0) throw po::error("--stop-after does not combine with --restarts (restarts do not resume)");
 
   PluginHost host;
   LoadPluginDirs(host, plugin_dirs);
@@ -194,6 +283,8 @@ int CmdOptimize(const std::vector<std::string>& args, const std::vector<std::str
   const bool tty = !quiet && isatty(2);
   if (!quiet && !replay.empty())
     std::cerr << spec.name << ": resuming from " << ckpt << " (" << replay.size() << " recorded evaluations)\n";
+
+  if (restarts > 1) return RunRestarts(spec, *L.optimizer, obj, out, restarts, static_cast<std::uint64_t>(seed), quiet);
 
   OptimProblem p = obj.Problem();
   p.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<double>& f) {

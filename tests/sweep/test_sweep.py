@@ -167,6 +167,25 @@ for name, (text, expect) in bad.items():
     check("bad sweep file (%s): exit 1 with '%s'" % (name, expect), p.returncode == 1 and expect in p.stderr, p.stderr)
     check("bad sweep file (%s): no output" % name, not os.path.exists(out))
 
+# 8. optimize --restarts: restart 0 is the plain run from the file's start; the seeded starts
+# are the same on every call; best.json takes the best and states the spread.
+import json
+single = os.path.join(TMP, "opt1")
+subprocess.run([HELMSMAN, "optimize", "configs/optimize/fec_speed.yaml", "--out", single, "-q"], cwd=TOP, check=True)
+multi = [os.path.join(TMP, "optr%d" % k) for k in range(2)]
+for d in multi:
+    subprocess.run([HELMSMAN, "optimize", "configs/optimize/fec_speed.yaml", "--out", d, "--restarts", "3", "-q"], cwd=TOP,
+                   check=True, stderr=subprocess.DEVNULL)
+one = json.load(open(os.path.join(single, "best.json")))
+rs = list(csv.DictReader(open(os.path.join(multi[0], "restarts.csv"))))
+check("restarts: 3 rows", len(rs) == 3)
+check("restart 0 = the single run's cost", close(rs[0]["cost"], one["cost"], 1e-12), "%s vs %s" % (rs[0]["cost"], one["cost"]))
+check("restarts: the same starts and optima on every call",
+      open(os.path.join(multi[0], "restarts.csv")).read() == open(os.path.join(multi[1], "restarts.csv")).read())
+best = json.load(open(os.path.join(multi[0], "best.json")))
+check("restarts: best.json has the minimum cost and the spread",
+      close(best["cost"], min(float(r["cost"]) for r in rs), 1e-15) and best["spread"]["cost"]["max"] >= best["cost"])
+
 shutil.rmtree(TMP, ignore_errors=True)
 print("%d passed, %d failed" % (passed, failed))
 sys.exit(1 if failed else 0)

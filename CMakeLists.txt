@@ -24,6 +24,9 @@ set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 
 option(HELMSMAN_BUILD_TESTS "Build the tests" ON)
 option(HELMSMAN_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# HELMSMAN_WARNINGS, HELMSMAN_WERROR, HELMSMAN_SANITIZE, CMAKE_EXPORT_COMPILE_COMMANDS
+# (cmake/HelmsmanBuildOptions.cmake; this tree only, not the installed package).
+include(${CMAKE_SOURCE_DIR}/cmake/HelmsmanBuildOptions.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem program_options)
@@ -98,4 +101,14 @@ install(CODE "
 
 if(HELMSMAN_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+
+# The warning flags on every target defined above (the framework, the tools, the plugins
+# and the tests of this tree).
+helmsman_apply_warnings(${CMAKE_SOURCE_DIR})
+
+# The Python package `helmsman` (python/README.md): built only when pybind11 and the
+# Python 3 development files are found; the rest of the tree builds without them.
+if(EXISTS ${CMAKE_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
 endif()

@@ -68,6 +68,7 @@ helmsman_add_test(helmsman_unit_tests unit
   unit/test_integrators.cpp
   unit/test_config_errors.cpp
   unit/test_numerical_and_output.cpp
+  unit/test_robustness.cpp
   ${CMAKE_SOURCE_DIR}/plugins/linear_3dof/linear_3dof.cpp)
 target_include_directories(helmsman_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/linear_3dof)
 
@@ -112,3 +113,5 @@ add_subdirectory(manoeuvres)  # standard manoeuvres and the IMO check: tests/man
 add_test(NAME golden_regression
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/golden/golden.py --helmsman $<TARGET_FILE:helmsman> --jobs 2)
 set_tests_properties(golden_regression PROPERTIES LABELS "golden;validation" TIMEOUT 1200 RUN_SERIAL TRUE)
+add_subdirectory(open_core)  # the open core: channels, MMG and 4-DOF plugins in scenarios: tests/open_core
+add_subdirectory(sweep)  # helmsman sweep: threads, MPI, resume, bad files: tests/sweep

@@ -8,6 +8,7 @@
 #include <boost/program_options.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -58,9 +59,15 @@ const char* kUsage =
     "                      least-squares polynomial fits (Table III-5; Tables C-1/C-2 on the SLOPES\n"
     "                      data): DIR/fit_*.csv and DIR/fit_*_summary.json (default DIR: out/fit)\n"
     "  manoeuvre HULL.yaml [--type turning_circle|zigzag_10_10|zigzag_20_20|pull_out|spiral|all]\n"
-    "            [--out DIR] [--dt_T X] [--sample_T X] [--side starboard|port] [--no-plots]\n"
-    "                      standard manoeuvres, metrics and the IMO MSC.137(76) check: DIR/<type>/timeseries.csv,\n"
-    "                      DIR/<type>/summary.json, DIR/report.md (default DIR: out/manoeuvre/<hull>)\n"
+    "            [--out DIR] [--dt_T X] [--sample_T X] [--side starboard|port|both] [--no-plots]\n"
+    "            [--approach trimmed|zero_rudder] [--propeller-speed N]\n"
+    "                      standard manoeuvres from a steady approach, metrics and the IMO MSC.137(76)\n"
+    "                      check: DIR/<type>[_port]/timeseries.csv, DIR/<type>[_port]/summary.json,\n"
+    "                      DIR/report.md (default DIR: out/manoeuvre/<hull>)\n"
+    "  sweep SWEEP.yaml [--out DIR] [--threads N] [--stop-after N]\n"
+    "                      a campaign of cases (grid, cases, latin_hypercube, monte_carlo) on threads, or\n"
+    "                      on MPI ranks under mpirun: DIR/results.csv, DIR/summary.json; resumes from\n"
+    "                      DIR/journal (default DIR: out/sweeps/<name>)\n"
     "common options:\n"
     "  --plugin-dir DIR    also load plugins from DIR (repeatable; HELMSMAN_PLUGIN_PATH too)\n"
     "  -q, --quiet         no progress output\n";
@@ -69,7 +76,12 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-void LoadPlugins(PluginHost& host, const std::vector<std::string>& extra) { host.LoadSearchPath(extra); }
+// Loads the plugin search path; what the loader skipped (e.g. a FIFO named like a plugin)
+// is a warning on stderr.
+void LoadPlugins(PluginHost& host, const std::vector<std::string>& extra) {
+  host.LoadSearchPath(extra);
+  for (const auto& w : host.warnings()) std::cerr << "helmsman: warning: " << w << "\n";
+}
 
 // The plugin host of this process, never destroyed: the plugin libraries stay loaded until
 // exit, so nothing that came from them (an exception in flight to main's handlers, a
@@ -194,9 +206,11 @@ int CmdRun(const std::vector<std::string>& args, const std::vector<std::string>&
 }
 
 // An optimisation file (configs/optimize/README.md) has a top-level `optimizer:` map.
+// (Read through ConfigNode: a FIFO, an oversized file or an alias cycle is refused there.)
 bool IsOptimisationFile(const std::string& f) {
   try {
-    const YAML::Node n = YAML::LoadFile(f);
+    const ConfigNode root = ConfigNode::LoadFile(f);
+    const YAML::Node& n = root.yaml();
     return n.IsMap() && n["optimizer"] && n["parameters"];
   } catch (const std::exception&) {
     return false;  // Scenario::Load reports the file's problem
@@ -228,7 +242,8 @@ int CmdCheck(const std::vector<std::string>& files, const std::vector<std::strin
   return bad ? 1 : 0;
 }
 
-int CmdPlugins(const std::vector<std::string>& plugin_dirs) {
+int CmdPlugins(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs) {
+  if (!args.empty()) throw UsageError("plugins takes no arguments: unexpected argument '" + args.front() + "'");
   PluginHost& host = ProcessHost();
   LoadPlugins(host, plugin_dirs);
   std::cout << "libraries:\n";
@@ -266,11 +281,21 @@ int CmdInteraction(const std::vector<std::string>& args, const std::vector<std::
   if (!(nx_d <= 1e6))
     throw UsageError("--dx-step " + Num(dx_step) + " gives " + Num(nx_d) + " ADX points from --dx-min to --dx-max; "
                      "at most 1000000 are allowed: use a larger step");
+  // --dy: a comma-separated list of numbers; an empty list or an empty entry is an error.
   std::vector<double> dy;
   {
-    std::stringstream ss(dys);
-    std::string tok;
-    while (std::getline(ss, tok, ',')) {
+    if (dys.find_first_not_of(" ") == std::string::npos)
+      throw UsageError("--dy is empty; give one or more lateral separations in L, e.g. --dy 0.1,0.2");
+    std::vector<std::string> toks;
+    for (std::size_t a = 0;;) {
+      const std::size_t b = dys.find(',', a);
+      toks.push_back(dys.substr(a, b == std::string::npos ? std::string::npos : b - a));
+      if (b == std::string::npos) break;
+      a = b + 1;
+    }
+    for (const auto& tok : toks) {
+      if (tok.find_first_not_of(" ") == std::string::npos)
+        throw UsageError("--dy '" + dys + "' has an empty entry; give numbers separated by single commas");
       double v = NAN;
       try {
         std::size_t end = 0;
@@ -280,6 +305,19 @@ int CmdInteraction(const std::vector<std::string>& args, const std::vector<std::
       }
       if (!std::isfinite(v)) throw UsageError("--dy: '" + tok + "' is not a finite number");
       dy.push_back(v);
+    }
+  }
+  // Every --param names a selected model and a key: TYPE.key=value.
+  for (const auto& p : params) {
+    const auto dot = p.find('.'), eq = p.find('=');
+    if (dot == std::string::npos || eq == std::string::npos || dot > eq || dot == 0 || eq == dot + 1)
+      throw UsageError("--param " + p + ": expected TYPE.key=value, e.g. --param interaction_famic.speed_factor=...");
+    const std::string type = p.substr(0, dot);
+    if (std::find(models.begin(), models.end(), type) == models.end()) {
+      std::string list;
+      for (const auto& m : models) list += (list.empty() ? "" : ", ") + m;
+      throw UsageError("--param " + p + ": model '" + type + "' is not selected (selected: " + list +
+                       "); add --model " + type + " or drop the --param");
     }
   }
   PluginHost& host = ProcessHost();
@@ -378,35 +416,11 @@ int CmdReproduce(const std::vector<std::string>& args, const std::vector<std::st
   OutputDir dir(out);
   dir.Create();
   reproduce::Context ctx(host, source, out);
-  auto rows = reproduce::ReproduceAll(ctx, [&](const std::string& id) {
-    if (!quiet && isatty(2)) std::cerr << "\rreproduce: " << id << std::flush;
+  // Targets on every hardware thread, figures plotted meanwhile (tools/reproduce).
+  auto rows = reproduce::WriteReport(ctx, !no_plots, [&](const std::string& id) {
+    if (!quiet && isatty(2)) std::cerr << "\rreproduce: " << id << "   " << std::flush;
   });
   if (!quiet && isatty(2)) std::cerr << "\r" << std::string(40, ' ') << "\r";
-  const std::string comparison = reproduce::CompareOptimizers(ctx);
-  std::vector<std::string> figures;
-  if (!no_plots) {
-    const std::string plot = (fs::path(source) / "tools" / "plot").string();
-    for (const reproduce::Run* r : ctx.runs()) {
-      if (r->run_dir.empty() || !r->figures) continue;
-      const std::string cmd = "'" + plot + "' '" + r->run_dir + "' > '" + r->run_dir + "/plot.log' 2>&1";
-      if (std::system(cmd.c_str()) != 0) {
-        std::cerr << "helmsman reproduce: warning: plotting " << r->run_dir << " failed; the report has no figures for it\n";
-        continue;
-      }
-      for (const char* f : {"geographic.png", "relative_track.png", "separation.png", "yaw.png", "rudder.png", "speed.png"}) {
-        fs::path p = fs::path(r->run_dir) / f;
-        if (fs::exists(p)) figures.push_back(fs::relative(p, out).string());
-      }
-    }
-  }
-  WriteFileAtomic((fs::path(out) / "reproduction.csv").string(), reproduce::ToCsv(rows));
-  if (!no_plots) {
-    const std::string cmd = "/usr/bin/python3 '" + (fs::path(source) / "tools/plot_lib/optim_compare.py").string() +
-                            "' '" + out + "' > '" + out + "/optim_plot.log' 2>&1";
-    if (std::system(cmd.c_str()) == 0) figures.insert(figures.begin(), "optimizer_comparison.png");
-    else std::cerr << "helmsman reproduce: warning: the optimiser comparison plot failed (" << out << "/optim_plot.log)\n";
-  }
-  WriteFileAtomic((fs::path(out) / "reproduction.md").string(), reproduce::ToMarkdown(rows, figures) + comparison);
   int pass = 0, dev = 0, ny = 0;
   for (const auto& r : rows) (r.status == "pass" ? pass : r.status == "deviates" ? dev : ny)++;
   std::cout << "reproduce: " << pass << " pass, " << dev << " deviate, " << ny << " not yet, of " << rows.size()
@@ -442,14 +456,15 @@ int main(int argc, char** argv) {
     rest.erase(rest.begin());
     if (cmd == "run") return CmdRun(rest, plugin_dirs, quiet);
     if (cmd == "check") return CmdCheck(rest, plugin_dirs);
-    if (cmd == "plugins") return CmdPlugins(plugin_dirs);
+    if (cmd == "plugins") return CmdPlugins(rest, plugin_dirs);
     if (cmd == "interaction") return CmdInteraction(rest, plugin_dirs);
     if (cmd == "reproduce") return CmdReproduce(rest, plugin_dirs, quiet);
     if (cmd == "optimize") return CmdOptimize(rest, plugin_dirs, quiet);
     if (cmd == "fit") return CmdFit(rest, plugin_dirs, quiet);
     if (cmd == "manoeuvre") return CmdManoeuvre(rest, plugin_dirs, quiet);
+    if (cmd == "sweep") return CmdSweep(rest, plugin_dirs, quiet);
     throw UsageError("unknown command '" + cmd +
-                     "'; commands: run, check, plugins, interaction, reproduce, optimize, fit, manoeuvre");
+                     "'; commands: run, check, plugins, interaction, reproduce, optimize, fit, manoeuvre, sweep");
   } catch (const UsageError& e) {
     std::cerr << "helmsman: " << e.what() << "\n" << kUsage;
     return 2;

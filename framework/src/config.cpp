@@ -1,10 +1,17 @@
 #include "helmsman/config.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <boost/filesystem.hpp>
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <type_traits>
@@ -93,11 +100,13 @@ const char* TypeHint<unsigned>() { return "write a non-negative integer such as 
 
 // Keys that appear twice in one map of the tree under `n` (yaml-cpp keeps both and finds
 // the first), in file order.
+// (Lists at most InputLimits::kListedErrors of them; `count` counts all.) The tree has passed
+// CheckYamlText: it is finite and at most InputLimits::kNestingDepth deep.
 void FindDuplicateKeys(const YAML::Node& n, const std::string& file, const std::string& path,
-                       std::vector<std::string>& errors) {
+                       std::vector<std::string>& errors, std::size_t& count) {
   if (n.IsSequence()) {
     for (std::size_t i = 0; i < n.size(); ++i)
-      FindDuplicateKeys(n[i], file, path + "[" + std::to_string(i) + "]", errors);
+      FindDuplicateKeys(n[i], file, path + "[" + std::to_string(i) + "]", errors, count);
   }
   if (!n.IsMap()) return;
   std::map<std::string, int> first_line;  // key -> 1-based line where it first appears
@@ -105,21 +114,219 @@ void FindDuplicateKeys(const YAML::Node& n, const std::string& file, const std::
     const std::string k = it->first.Scalar();  // "" for a key that is not a scalar
     const std::string p = path.empty() ? k : path + "." + k;
     if (it->first.IsScalar() && !first_line.emplace(k, it->first.Mark().line + 1).second) {
-      errors.push_back(MarkText(file, it->first.Mark()) + ": error: " + p + ": duplicate key (first at line " +
-                       std::to_string(first_line[k]) + "); each key may appear once");
+      if (++count <= InputLimits::kListedErrors)
+        errors.push_back(MarkText(file, it->first.Mark()) + ": error: " + p + ": duplicate key (first at line " +
+                         std::to_string(first_line[k]) + "); each key may appear once");
     }
-    FindDuplicateKeys(it->second, file, p, errors);
+    FindDuplicateKeys(it->second, file, p, errors, count);
   }
+}
+
+// One message of several errors, one per line; past InputLimits::kListedErrors a last line
+// "file: error: N more <what> are not listed".
+std::string ErrorList(const std::vector<std::string>& errors, std::size_t count, const std::string& file,
+                      const std::string& what) {
+  std::string msg;
+  for (const auto& e : errors) msg += (msg.empty() ? "" : "\n") + e;
+  if (count > errors.size())
+    msg += "\n" + file + ": error: " + std::to_string(count - errors.size()) + " more " + what +
+           " are not listed; fix the ones above first";
+  return msg;
 }
 
 // Rejects every repeated key of a freshly loaded file at once, one message per line.
 void RejectDuplicateKeys(const YAML::Node& root, const std::string& file) {
   std::vector<std::string> errors;
-  FindDuplicateKeys(root, file, "", errors);
-  std::string msg;
-  for (const auto& e : errors) msg += (msg.empty() ? "" : "\n") + e;
-  if (!msg.empty()) throw ConfigError(msg);
+  std::size_t count = 0;
+  FindDuplicateKeys(root, file, "", errors, count);
+  if (count) throw ConfigError(ErrorList(errors, count, file, "duplicate keys"));
 }
+
+// --- the structure of YAML text, from the parser's events ------------------------------
+
+// The first byte of `text` that is not part of well-formed UTF-8 (overlong forms,
+// surrogates and code points above U+10FFFF are ill-formed), or npos.
+std::size_t FirstInvalidUtf8(const std::string& text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char c = s[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+    if (c >= 0xC2 && c <= 0xDF) len = 2;
+    else if (c == 0xE0) len = 3, lo = 0xA0;
+    else if (c == 0xED) len = 3, hi = 0x9F;
+    else if (c >= 0xE1 && c <= 0xEF) len = 3;
+    else if (c == 0xF0) len = 4, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) len = 4;
+    else if (c == 0xF4) len = 4, hi = 0x8F;
+    else return i;
+    if (i + 1 >= n || s[i + 1] < lo || s[i + 1] > hi) return i;
+    for (std::size_t k = 2; k < len; ++k)
+      if (i + k >= n || (s[i + k] & 0xC0) != 0x80) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+// A problem found in the event stream: where, the key path there, what and what is allowed.
+struct YamlProblem {
+  YAML::Mark mark;
+  std::string path, what, allowed;
+};
+
+// Follows the parser's events of one document: the key path of the node arriving, the
+// nesting depth, the anchors (open while their node is being read, then its size and
+// height) and the number of nodes with every alias expanded. yaml-cpp builds a cyclic
+// tree for an alias inside its own anchor, and shares aliased nodes, so that a walk of the
+// tree would recurse without end or visit exponentially many nodes; both are refused here.
+class YamlStructure : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1)
+      throw YamlProblem{mark, "", "a second YAML document starts here",
+                        "a file holds one document: remove this '---' line and what follows, or split the file"};
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { Leaf(mark, anchor, nullptr); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string& value) override {
+    Leaf(mark, anchor, &value);
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    const Anchor* a = anchor < anchors_.size() ? &anchors_[anchor] : nullptr;
+    const std::string name = a ? "*" + a->name : std::string("the alias");
+    if (!a || !a->closed)
+      throw YamlProblem{mark, Path(), "alias '" + name + "' is inside the node of its own anchor '&" +
+                                          (a ? a->name : std::string("?")) + "' (a cycle)",
+                        "an alias may only repeat a complete node written before it"};
+    if (static_cast<int>(stack_.size()) + a->height > InputLimits::kNestingDepth)
+      throw YamlProblem{mark, Path(), "alias '" + name + "' nests the document deeper than " +
+                                          std::to_string(InputLimits::kNestingDepth) + " levels",
+                        "at most " + std::to_string(InputLimits::kNestingDepth) + " nested maps and lists"};
+    Count(mark, a->size, "alias '" + name + "'");
+    Added(a->size, a->height, nullptr);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    Open(mark, anchor, false);
+  }
+  void OnSequenceEnd() override { Close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    Open(mark, anchor, true);
+  }
+  void OnMapEnd() override { Close(); }
+  void OnAnchor(const YAML::Mark&, const std::string& name) override { pending_name_ = name; }
+
+ private:
+  struct Frame {
+    bool map = false;
+    bool at_key = true;      // a map: the next node is a key
+    std::string key;         // a map: the last key (the path of its value)
+    std::size_t index = 0;   // a sequence: the index of the next element
+    YAML::anchor_t anchor = 0;
+    std::size_t size = 1;    // nodes so far, itself included, aliases expanded
+    int height = 1;          // levels of maps and lists, itself included
+  };
+  struct Anchor {
+    std::string name;
+    bool closed = false;
+    std::size_t size = 0;
+    int height = 0;
+  };
+
+  // The key path of the node arriving now, as ConfigNode writes it (a.b[2].c).
+  std::string Path() const {
+    std::string p;
+    for (const Frame& f : stack_) {
+      if (!f.map) p += "[" + std::to_string(f.index) + "]";
+      else p += (p.empty() ? "" : ".") + (f.at_key ? std::string("(a key)") : f.key);
+    }
+    return p;
+  }
+  void Define(YAML::anchor_t anchor, bool closed, std::size_t size, int height) {
+    if (anchor == 0) return;
+    if (anchors_.size() <= anchor) anchors_.resize(anchor + 1);
+    Anchor& a = anchors_[anchor];
+    if (!closed) a.name = pending_name_.empty() ? "?" : pending_name_;
+    pending_name_.clear();
+    a.closed = closed;
+    a.size = size;
+    a.height = height;
+  }
+  void Count(const YAML::Mark& mark, std::size_t n, const std::string& who) {
+    total_ += n;
+    if (total_ > InputLimits::kYamlNodes)
+      throw YamlProblem{mark, Path(),
+                        (who.empty() ? std::string("the document") : who + " makes the document") +
+                            " hold more than " + std::to_string(InputLimits::kYamlNodes) +
+                            " nodes with its aliases expanded",
+                        "at most " + std::to_string(InputLimits::kYamlNodes) +
+                            " nodes (aliases count as often as they are used)"};
+  }
+  void Leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string* scalar) {
+    Count(mark, 1, "");
+    Define(anchor, false, 0, 0);
+    Define(anchor, true, 1, 0);
+    Added(1, 0, scalar);
+  }
+  // A node of `size` nodes and `height` levels is complete: it belongs to the open collection.
+  void Added(std::size_t size, int height, const std::string* scalar) {
+    if (stack_.empty()) return;
+    Frame& f = stack_.back();
+    f.size += size;
+    f.height = std::max(f.height, height + 1);
+    if (!f.map) {
+      ++f.index;
+    } else {
+      if (f.at_key) f.key = scalar ? *scalar : std::string("?");
+      f.at_key = !f.at_key;
+    }
+  }
+  void Open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
+    if (static_cast<int>(stack_.size()) >= InputLimits::kNestingDepth)
+      throw YamlProblem{mark, Path(), "maps and lists are nested deeper than " +
+                                          std::to_string(InputLimits::kNestingDepth) + " levels",
+                        "at most " + std::to_string(InputLimits::kNestingDepth) + " nested maps and lists"};
+    Count(mark, 1, "");
+    Define(anchor, false, 0, 0);
+    Frame f;
+    f.map = map;
+    f.anchor = anchor;
+    stack_.push_back(f);
+  }
+  void Close() {
+    const Frame f = stack_.back();
+    stack_.pop_back();
+    Define(f.anchor, true, f.size, f.height);
+    Added(f.size, f.height, nullptr);
+  }
+
+  int documents_ = 0;
+  std::vector<Frame> stack_;
+  std::vector<Anchor> anchors_;  // by anchor id (1, 2, ... in the order of the document)
+  std::string pending_name_;
+  std::size_t total_ = 0;
+};
+
+// Runs YamlStructure over `text`; a syntax error is left to the real parse (which reports it
+// with the same position), so only YamlProblem escapes.
+void CheckYamlStructure(const std::string& text) {
+  std::istringstream in(text);
+  YamlStructure check;
+  try {
+    YAML::Parser parser(in);
+    while (parser.HandleNextDocument(check)) {
+    }
+  } catch (const YAML::Exception&) {
+    // reported by YAML::Load with its position
+  }
+}
+
 
 // True if `s` is a decimal number too large for a double (e.g. 1e400).
 bool OverflowsDouble(const std::string& s) {
@@ -142,19 +349,125 @@ ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<Shared> shared, std::str
   if (shared_) file_ = shared_->file;
 }
 
+std::string PathLengthProblem(const std::string& path) {
+  std::size_t longest = 0, start = 0;
+  for (std::size_t i = 0; i <= path.size(); ++i) {
+    if (i == path.size() || path[i] == '/') {
+      longest = std::max(longest, i - start);
+      start = i + 1;
+    }
+  }
+  const std::string limits = "at most " + std::to_string(InputLimits::kNameBytes) + " bytes per file or directory name and " +
+                             std::to_string(InputLimits::kPathBytes) + " in all";
+  if (longest > InputLimits::kNameBytes)
+    return "the path has a name of " + std::to_string(longest) + " bytes, longer than the file-name limit; " + limits;
+  if (path.size() > InputLimits::kPathBytes)
+    return "the path is " + std::to_string(path.size()) + " bytes long, longer than the path limit; " + limits;
+  return "";
+}
+
+namespace {
+const char* FileTypeName(mode_t m) {
+  if (S_ISDIR(m)) return "a directory";
+  if (S_ISFIFO(m)) return "a FIFO (named pipe)";
+  if (S_ISSOCK(m)) return "a socket";
+  if (S_ISCHR(m)) return "a character device";
+  if (S_ISBLK(m)) return "a block device";
+  return "not a regular file";
+}
+
+std::string SizeText(std::uintmax_t bytes) {
+  if (bytes % (1u << 20) == 0) return std::to_string(bytes >> 20) + " MB";
+  return std::to_string(bytes) + " bytes";
+}
+}  // namespace
+
+std::string ReadInputFile(const std::string& path, const std::string& kind, std::uintmax_t max_bytes,
+                          const std::string& missing_hint) {
+  auto fail = [&](const std::string& what) { throw ConfigError(path + ": error: " + what); };
+  const std::string a_kind = "a " + kind;  // "a YAML file", "a URDF file"
+  const std::string give = "give " + a_kind;
+  const std::string too_long = PathLengthProblem(path);
+  if (!too_long.empty()) fail(too_long);
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT || errno == ENOTDIR) fail("cannot open file; " + missing_hint);
+    fail(std::string("cannot open file (") + std::strerror(errno) + "); " + missing_hint);
+  }
+  // Never open anything but a regular file: opening a FIFO blocks until a writer comes.
+  if (S_ISDIR(st.st_mode)) fail("is a directory; " + give);
+  if (!S_ISREG(st.st_mode)) fail(std::string("is ") + FileTypeName(st.st_mode) + ", not a regular file; " + give);
+  auto too_big = [&](std::uintmax_t size) {
+    fail("the file has " + std::to_string(size) + " bytes, more than the limit for " + a_kind + " (" +
+         SizeText(max_bytes) + "); at most " + std::to_string(max_bytes) + " bytes");
+  };
+  if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) too_big(static_cast<std::uintmax_t>(st.st_size));
+  // O_NONBLOCK: should the path have become a FIFO since the stat, open does not wait.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) fail(std::string("cannot open file (") + std::strerror(errno) + "); " + missing_hint);
+  struct Close {
+    int fd;
+    ~Close() { ::close(fd); }
+  } closer{fd};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) fail("is not a regular file; " + give);
+  std::string text;
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail(std::string("cannot read file (") + std::strerror(errno) + "); " + missing_hint);
+    if (n == 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+    if (text.size() > max_bytes) too_big(text.size());
+  }
+  return text;
+}
+
+void CheckYamlText(const std::string& text, const std::string& name) {
+  const std::size_t bad = FirstInvalidUtf8(text);
+  if (bad != std::string::npos) {
+    // line and column (in characters) of the byte, 1-based
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i < bad; ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+        ++col;
+      }
+    }
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
+    throw ConfigError(name + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: invalid UTF-8 (byte " +
+                      hex + "); save the file as UTF-8 text");
+  }
+  try {
+    CheckYamlStructure(text);
+  } catch (const YamlProblem& p) {
+    throw ConfigError(MarkText(name, p.mark) + ": error: " + (p.path.empty() ? "(top level)" : p.path) + ": " + p.what +
+                      "; " + p.allowed);
+  }
+}
+
+namespace {
+// Checks and parses YAML text (the first and only document; an empty text gives a null node).
+YAML::Node ParseYaml(const std::string& text, const std::string& name) {
+  if (text.size() > InputLimits::kYamlBytes)
+    throw ConfigError(name + ": error: the text has " + std::to_string(text.size()) +
+                      " bytes, more than the limit for a YAML file (" + SizeText(InputLimits::kYamlBytes) + "); at most " +
+                      std::to_string(InputLimits::kYamlBytes) + " bytes");
+  CheckYamlText(text, name);
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(MarkText(name, e.mark) + ": error: YAML syntax: " + e.msg + "; fix the YAML syntax");
+  }
+}
+}  // namespace
+
 ConfigNode ConfigNode::LoadFile(const std::string& path,
                                 const std::vector<std::string>& overrides) {
-  YAML::Node root;
-  if (boost::filesystem::is_directory(path))
-    throw ConfigError(path + ": error: is a directory; give a YAML file");
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path + ": error: cannot open file; check the path");
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(MarkText(path, e.mark) + ": error: YAML syntax: " + e.msg +
-                      "; fix the YAML syntax");
-  }
+  YAML::Node root = ParseYaml(ReadInputFile(path, "YAML file", InputLimits::kYamlBytes, "check the path"), path);
   RejectDuplicateKeys(root, path);
   for (const auto& o : overrides) ApplyOverride(root, o, path);
   auto shared = std::make_shared<Shared>();
@@ -164,13 +477,7 @@ ConfigNode ConfigNode::LoadFile(const std::string& path,
 }
 
 ConfigNode ConfigNode::LoadString(const std::string& text, const std::string& name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(MarkText(name, e.mark) + ": error: YAML syntax: " + e.msg +
-                      "; fix the YAML syntax");
-  }
+  YAML::Node root = ParseYaml(text, name);
   RejectDuplicateKeys(root, name);
   auto shared = std::make_shared<Shared>();
   shared->file = name;
@@ -337,11 +644,21 @@ std::string ConfigNode::Path(const std::string& key) const {
   boost::filesystem::path bp(p);
   if (bp.is_relative()) bp = boost::filesystem::path(Dir()) / bp;
   bp = bp.lexically_normal();
-  if (!boost::filesystem::exists(bp)) {
-    c.Fail("file '" + bp.string() + "' does not exist",
-           "paths are relative to the directory of " + file_);
+  const std::string too_long = PathLengthProblem(bp.string());
+  if (!too_long.empty()) {
+    const auto semi = too_long.find("; ");
+    c.Fail(too_long.substr(0, semi), too_long.substr(semi + 2));
   }
-  if (boost::filesystem::is_directory(bp)) c.Fail("'" + bp.string() + "' is a directory", "give a file");
+  struct stat st {};
+  if (::stat(bp.c_str(), &st) != 0) {
+    if (errno == ENOENT || errno == ENOTDIR)
+      c.Fail("file '" + bp.string() + "' does not exist", "paths are relative to the directory of " + file_);
+    c.Fail("cannot access '" + bp.string() + "' (" + std::strerror(errno) + ")", "give a readable file");
+  }
+  if (S_ISDIR(st.st_mode)) c.Fail("'" + bp.string() + "' is a directory", "give a file");
+  // A FIFO or device would block or never end when it is read.
+  if (!S_ISREG(st.st_mode))
+    c.Fail("'" + bp.string() + "' is " + FileTypeName(st.st_mode) + ", not a regular file", "give a file");
   return bp.string();
 }
 
@@ -399,7 +716,7 @@ void ConfigNode::RejectUnknownKeys() const {
   }
 }
 
-void ConfigNode::CollectUnused(std::vector<std::string>& errors) const {
+void ConfigNode::CollectUnused(std::vector<std::string>& errors, std::size_t& count) const {
   if (node_.IsMap()) {
     // A map nobody looked into at all is a free-form value (e.g. a comment block) only if
     // its parent asked for it; its own keys must still have been asked for.
@@ -407,24 +724,23 @@ void ConfigNode::CollectUnused(std::vector<std::string>& errors) const {
     for (auto it = node_.begin(); it != node_.end(); ++it) {
       const std::string k = it->first.Scalar();
       if (!used.count(k)) {
-        errors.push_back(UnknownKeyMessage(k, it->first));
+        // Only the listed ones get a message (with its suggestions): linear in the file.
+        if (++count <= InputLimits::kListedErrors) errors.push_back(UnknownKeyMessage(k, it->first));
       } else {
-        ConfigNode(it->second, shared_, ChildPath(k)).CollectUnused(errors);
+        ConfigNode(it->second, shared_, ChildPath(k)).CollectUnused(errors, count);
       }
     }
   } else if (node_.IsSequence()) {
     for (std::size_t i = 0; i < node_.size(); ++i)
-      ConfigNode(node_[i], shared_, path_ + "[" + std::to_string(i) + "]").CollectUnused(errors);
+      ConfigNode(node_[i], shared_, path_ + "[" + std::to_string(i) + "]").CollectUnused(errors, count);
   }
 }
 
 void ConfigNode::CheckAllKeysUsed() const {
   std::vector<std::string> errors;
-  CollectUnused(errors);
-  if (errors.empty()) return;
-  std::string msg;
-  for (const auto& e : errors) msg += (msg.empty() ? "" : "\n") + e;
-  throw ConfigError(msg);
+  std::size_t count = 0;
+  CollectUnused(errors, count);
+  if (count) throw ConfigError(ErrorList(errors, count, file_, "keys that are not parameters"));
 }
 
 void ApplyOverride(YAML::Node root, const std::string& assignment, const std::string& file) {
@@ -437,8 +753,19 @@ void ApplyOverride(YAML::Node root, const std::string& assignment, const std::st
   if (eq == 0) bad("the key path before '=' is empty");
   const std::string path = assignment.substr(0, eq);
   YAML::Node value;
+  const std::string text = assignment.substr(eq + 1);
+  if (text.size() > InputLimits::kYamlBytes) bad("the value is longer than " + SizeText(InputLimits::kYamlBytes));
+  std::string refused;  // what CheckYamlText says about the value (a cycle, a second document, ...)
   try {
-    value = YAML::Load(assignment.substr(eq + 1));
+    CheckYamlText(text, "value");
+  } catch (const ConfigError& e) {
+    refused = e.what();
+    const auto at = refused.find(": error: ");
+    if (at != std::string::npos) refused = refused.substr(at + 9);
+  }
+  if (!refused.empty()) bad("the value is refused (" + refused + ")");
+  try {
+    value = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     bad("value is not valid YAML (" + e.msg + ")");
   }
@@ -462,6 +789,9 @@ void ApplyOverride(YAML::Node root, const std::string& assignment, const std::st
   }
   if (!cur.empty()) segs.push_back(cur);
   if (segs.empty()) bad("empty key path");
+  if (segs.size() > static_cast<std::size_t>(InputLimits::kNestingDepth))
+    bad("the key path has " + std::to_string(segs.size()) + " parts; at most " +
+        std::to_string(InputLimits::kNestingDepth) + " are allowed");
   for (const auto& seg : segs)
     if (seg.front() == '[' && seg.back() != ']') bad("'" + seg + "' is not an index [N]");
   auto index = [&](const std::string& seg) -> std::size_t {

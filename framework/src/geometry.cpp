@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <mutex>
 #include <sstream>
 
@@ -108,6 +107,91 @@ void CheckRudderLimit(const std::string& file, const TiXmlElement* robot) {
   }
 }
 
+// "file:line:col" of byte `at` of `text` (1-based; columns count characters, a tab as one,
+// as TinyXML does with SetTabSize(1)).
+std::string WhereAt(const std::string& file, const std::string& text, std::size_t at) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < at && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+      ++col;
+    }
+  }
+  return file + ":" + std::to_string(line) + ":" + std::to_string(col);
+}
+
+// A pass over the raw XML before TinyXML and urdfdom see it: elements may nest at most
+// InputLimits::kNestingDepth deep (the parsers recurse per level; thousands of levels made
+// them run for minutes), and every attribute value must be quoted (TinyXML would accept
+// name=value). Malformed markup is left to TinyXML, which reports it with its position.
+void CheckXmlText(const std::string& file, const std::string& xml) {
+  const std::size_t n = xml.size();
+  auto starts = [&](std::size_t i, const char* s) { return xml.compare(i, std::strlen(s), s) == 0; };
+  auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  auto name_end = [&](std::size_t i) {
+    while (i < n && !space(xml[i]) && xml[i] != '=' && xml[i] != '/' && xml[i] != '>' && xml[i] != '<') ++i;
+    return i;
+  };
+  int depth = 0;
+  std::size_t i = 0;
+  while (i < n) {
+    if (xml[i] != '<') {
+      ++i;
+      continue;
+    }
+    // comments, CDATA, processing instructions, <!DOCTYPE ...> and end tags
+    if (starts(i, "<!") || starts(i, "<?") || starts(i, "</")) {
+      const char* end = starts(i, "<!--") ? "-->" : starts(i, "<![CDATA[") ? "]]>" : starts(i, "<?") ? "?>" : ">";
+      if (starts(i, "</")) --depth;
+      const std::size_t e = xml.find(end, i + 2);
+      if (e == std::string::npos) return;  // unterminated: TinyXML's error
+      i = e + std::strlen(end);
+      continue;
+    }
+    // a start tag: <name attr="v" ...> or <name .../>
+    const std::size_t tag = i;
+    const std::size_t ne = name_end(i + 1);
+    const std::string element = xml.substr(i + 1, ne - i - 1);
+    if (++depth > InputLimits::kNestingDepth)
+      throw ConfigError(WhereAt(file, xml, tag) + ": error: " + element + ": elements are nested deeper than " +
+                        std::to_string(InputLimits::kNestingDepth) + " levels; at most " +
+                        std::to_string(InputLimits::kNestingDepth) + " nested elements");
+    i = ne;
+    for (;;) {
+      while (i < n && space(xml[i])) ++i;
+      if (i >= n) return;
+      if (xml[i] == '>') {
+        ++i;
+        break;
+      }
+      if (xml[i] == '/' && i + 1 < n && xml[i + 1] == '>') {
+        --depth;
+        i += 2;
+        break;
+      }
+      const std::size_t an = i;
+      i = name_end(i);
+      if (i == an) return;  // a stray character: TinyXML's error
+      const std::string attr = xml.substr(an, i - an);
+      while (i < n && space(xml[i])) ++i;
+      if (i >= n || xml[i] != '=') continue;
+      ++i;
+      while (i < n && space(xml[i])) ++i;
+      if (i < n && (xml[i] == '"' || xml[i] == '\'')) {
+        const std::size_t q = xml.find(xml[i], i + 1);
+        if (q == std::string::npos) return;
+        i = q + 1;
+        continue;
+      }
+      throw ConfigError(WhereAt(file, xml, i < n ? i : an) + ": error: " + element + "." + attr +
+                        ": the attribute value is not in quotes; write " + attr + "=\"...\" (XML attribute values "
+                        "are quoted)");
+    }
+  }
+}
+
 }  // namespace
 
 double HullGeometry::FrameSpacingL(const std::string& a, const std::string& b) const {
@@ -122,11 +206,10 @@ double HullGeometry::FrameSpacingL(const std::string& a, const std::string& b) c
 HullGeometry LoadHullGeometry(const std::string& path) {
   HullGeometry g;
   g.urdf_file = path;
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": error: cannot open URDF file; check the hull's 'geometry:' path");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string xml = ss.str();
+  // A regular file of at most InputLimits::kXmlBytes (a FIFO or device is refused unopened).
+  const std::string xml =
+      ReadInputFile(path, "URDF file", InputLimits::kXmlBytes, "check the hull's 'geometry:' path");
+  CheckXmlText(path, xml);
 
   // 1. The XML itself, with TinyXML (positions; a tab counts as one column).
   TiXmlDocument doc;

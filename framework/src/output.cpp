@@ -3,7 +3,15 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <mutex>
+#include <thread>
+#include <charconv>
 #include <boost/filesystem.hpp>
 #include <cstdio>
 #include <cstring>
@@ -108,31 +116,169 @@ void WriteFileAtomic(const std::string& path, const std::string& text) {
   }
 }
 
+char* FormatShortest(char* out, double v) {
+  return std::to_chars(out, out + 32, v).ptr;
+}
+
+// The formatting thread of CsvRecorder: blocks of rows arrive in order through `full`, are
+// formatted into `text` and written in pieces of about 1 MiB; emptied blocks go back
+// through `empty`. A column whose value is bitwise the previous row's reuses that text.
+struct CsvRecorder::Writer {
+  static constexpr std::size_t kText = 1 << 20;
+  static constexpr std::size_t kBlockValues = 1 << 15;  // doubles per block (256 KiB)
+  static constexpr std::size_t kMaxQueued = 4;
+
+  std::FILE* file = nullptr;
+  std::size_t width = 0;
+  std::mutex mu;
+  std::condition_variable cv;
+  std::deque<std::vector<double>> full, empty;
+  bool stop = false, discard = false, failed = false;  // under mu
+  std::thread thread;
+  // Thread-side state.
+  bool write_error = false;
+  std::vector<char> text;
+  std::size_t used = 0;
+  std::vector<std::uint64_t> last_bits;
+  std::vector<std::array<char, 32>> last_text;
+  std::vector<unsigned char> last_len;
+
+  void Put(const char* p, std::size_t n) {
+    if (text.size() - used < n) Drain();
+    std::memcpy(text.data() + used, p, n);
+    used += n;
+  }
+  void Drain() {
+    if (used && !write_error && std::fwrite(text.data(), 1, used, file) != used) write_error = true;
+    used = 0;
+  }
+  void Format(const std::vector<double>& b) {
+    const std::size_t rows = width ? b.size() / width : 0;
+    for (std::size_t r = 0; r < rows; ++r) {
+      if (text.size() - used < 33 * width + 1) Drain();
+      char* p = text.data() + used;
+      const double* v = b.data() + r * width;
+      for (std::size_t i = 0; i < width; ++i) {
+        if (i) *p++ = ',';
+        std::uint64_t bits;
+        std::memcpy(&bits, &v[i], sizeof bits);
+        if (bits != last_bits[i] || last_len[i] == 0) {
+          char* e = FormatShortest(last_text[i].data(), v[i]);
+          last_len[i] = static_cast<unsigned char>(e - last_text[i].data());
+          last_bits[i] = bits;
+        }
+        std::memcpy(p, last_text[i].data(), last_len[i]);
+        p += last_len[i];
+      }
+      *p++ = '\n';
+      used = static_cast<std::size_t>(p - text.data());
+    }
+  }
+  void Run() {
+    for (;;) {
+      std::vector<double> b;
+      {
+        std::unique_lock<std::mutex> lock(mu);
+        cv.wait(lock, [&] { return !full.empty() || stop; });
+        if (full.empty() || discard) break;  // stop: everything queued has been written
+        b = std::move(full.front());
+        full.pop_front();
+      }
+      cv.notify_all();
+      if (!write_error) Format(b);
+      b.clear();
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        empty.push_back(std::move(b));
+        failed = failed || write_error;
+      }
+      cv.notify_all();
+    }
+    if (!discard) Drain();
+    std::lock_guard<std::mutex> lock(mu);
+    failed = failed || write_error;
+  }
+};
+
 CsvRecorder::CsvRecorder(std::string path) : path_(std::move(path)), tmp_(TmpName(path_)) {}
 
 CsvRecorder::~CsvRecorder() {
-  if (open_) Abort();
+  if (writer_) Abort();
 }
 
 void CsvRecorder::Begin(const std::vector<std::string>& columns) {
   slot_ = RegisterTmp(tmp_);
-  out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw Error(path_ + ": cannot write (temporary file " + tmp_ + ")");
-  open_ = true;
-  for (std::size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
-  out_ << "\n";
-  out_ << std::setprecision(10);
+  std::FILE* f = std::fopen(tmp_.c_str(), "wb");
+  if (!f) {
+    UnregisterTmp(slot_);
+    slot_ = -1;
+    throw Error(path_ + ": cannot write (temporary file " + tmp_ + ")");
+  }
+  std::setvbuf(f, nullptr, _IONBF, 0);  // the writer buffers
+  auto w = std::make_unique<Writer>();
+  w->file = f;
+  width_ = w->width = columns.size();
+  w->text.assign(std::max(Writer::kText, 64 * (columns.size() + 1)), '\0');
+  w->last_bits.assign(width_, 0);
+  w->last_text.resize(width_);
+  w->last_len.assign(width_, 0);
+  std::string head;
+  for (std::size_t i = 0; i < columns.size(); ++i) head += (i ? "," : "") + columns[i];
+  head += "\n";
+  w->Put(head.data(), head.size());
+  w->Drain();
+  Writer* wp = w.get();
+  w->thread = std::thread([wp] { wp->Run(); });
+  writer_ = std::move(w);
+  block_.clear();
+  block_.reserve(std::max(Writer::kBlockValues, width_));
 }
 
 void CsvRecorder::Row(const std::vector<double>& values) {
-  for (std::size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << values[i];
-  out_ << "\n";
+  if (!writer_) throw InternalError(path_ + ": CsvRecorder::Row() before Begin()");
+  if (values.size() != width_)
+    throw InternalError(path_ + ": a row of " + std::to_string(values.size()) + " values for " +
+                        std::to_string(width_) + " columns");
+  block_.insert(block_.end(), values.begin(), values.end());
+  if (block_.size() + width_ <= std::max(Writer::kBlockValues, width_)) return;
+  Writer& w = *writer_;
+  std::vector<double> next;
+  {
+    std::unique_lock<std::mutex> lock(w.mu);
+    w.cv.wait(lock, [&] { return w.full.size() < Writer::kMaxQueued || w.failed; });
+    if (w.failed) throw Error(path_ + ": write failed (temporary file " + tmp_ + ")");
+    w.full.push_back(std::move(block_));
+    if (!w.empty.empty()) {
+      next = std::move(w.empty.front());
+      w.empty.pop_front();
+    }
+  }
+  w.cv.notify_all();
+  block_ = std::move(next);
+  block_.clear();
+  block_.reserve(std::max(Writer::kBlockValues, width_));
+}
+
+void CsvRecorder::Stop(bool discard) {
+  Writer& w = *writer_;
+  {
+    std::lock_guard<std::mutex> lock(w.mu);
+    if (!discard && !block_.empty()) w.full.push_back(std::move(block_));
+    w.stop = true;
+    w.discard = discard;
+  }
+  w.cv.notify_all();
+  if (w.thread.joinable()) w.thread.join();
+  block_.clear();
 }
 
 void CsvRecorder::End() {
-  out_.close();
-  open_ = false;
-  const bool ok = out_ && std::rename(tmp_.c_str(), path_.c_str()) == 0;
+  if (!writer_) throw InternalError(path_ + ": CsvRecorder::End() before Begin()");
+  Stop(false);
+  bool ok = !writer_->failed;
+  if (std::fclose(writer_->file) != 0) ok = false;
+  writer_.reset();
+  ok = ok && std::rename(tmp_.c_str(), path_.c_str()) == 0;
   if (!ok) std::remove(tmp_.c_str());
   UnregisterTmp(slot_);
   slot_ = -1;
@@ -140,8 +286,11 @@ void CsvRecorder::End() {
 }
 
 void CsvRecorder::Abort() {
-  out_.close();
-  open_ = false;
+  if (writer_) {
+    Stop(true);
+    std::fclose(writer_->file);
+    writer_.reset();
+  }
   std::remove(tmp_.c_str());
   UnregisterTmp(slot_);
   slot_ = -1;

@@ -1,14 +1,105 @@
 #include "helmsman/plugin.hpp"
 
+#include <elf.h>
+#include <fcntl.h>
+#include <link.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <boost/filesystem.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 
 #include "helmsman/config.hpp"
 
 namespace helmsman {
+namespace {
+
+const char* FileTypeName(mode_t m) {
+  if (S_ISDIR(m)) return "a directory";
+  if (S_ISFIFO(m)) return "a FIFO (named pipe)";
+  if (S_ISSOCK(m)) return "a socket";
+  if (S_ISCHR(m)) return "a character device";
+  if (S_ISBLK(m)) return "a block device";
+  return "not a regular file";
+}
+
+// True if [offset, offset + length) lies within a file of `size` bytes (no overflow).
+bool Within(std::uint64_t offset, std::uint64_t length, std::uint64_t size) {
+  return offset <= size && length <= size - offset;
+}
+
+// "" if `path` is a regular file holding a complete ELF shared object of this process's
+// word size and byte order, else what is wrong. dlopen maps the file's segments: a file cut
+// short (a truncated copy) would be mapped past its end and the first touch of a missing
+// page kills the process with SIGBUS; a FIFO would block the open. Neither gets that far.
+std::string ElfProblem(const std::string& path) {
+  const std::string too_long = PathLengthProblem(path);
+  if (!too_long.empty()) return too_long;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return std::string("cannot access the file (") + std::strerror(errno) + ")";
+  if (!S_ISREG(st.st_mode)) return std::string("it is ") + FileTypeName(st.st_mode) + ", not a regular file";
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return std::string("cannot open the file (") + std::strerror(errno) + ")";
+  struct Close {
+    int fd;
+    ~Close() { ::close(fd); }
+  } closer{fd};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) return "it is not a regular file";
+  const std::uint64_t size = static_cast<std::uint64_t>(st.st_size);
+  auto read_at = [&](void* buf, std::size_t n, std::uint64_t off) {
+    std::size_t got = 0;
+    while (got < n) {
+      const ssize_t r = ::pread(fd, static_cast<char*>(buf) + got, n - got, static_cast<off_t>(off + got));
+      if (r < 0 && errno == EINTR) continue;
+      if (r <= 0) return false;
+      got += static_cast<std::size_t>(r);
+    }
+    return true;
+  };
+  const std::string truncated = ", past the end of the file (" + std::to_string(size) + " bytes): the file is truncated";
+  ElfW(Ehdr) eh;
+  if (size < sizeof eh)
+    return "the file has " + std::to_string(size) + " bytes, fewer than an ELF header (" + std::to_string(sizeof eh) +
+           "): it is truncated or not a library";
+  if (!read_at(&eh, sizeof eh, 0)) return "cannot read the ELF header";
+  if (std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0) return "not an ELF file (no ELF magic number)";
+  const unsigned char own_class = sizeof(void*) == 8 ? ELFCLASS64 : ELFCLASS32;
+  if (eh.e_ident[EI_CLASS] != own_class)
+    return std::string("an ELF file for ") + (eh.e_ident[EI_CLASS] == ELFCLASS32 ? "32" : "64") +
+           "-bit code; this Helmsman is " + (own_class == ELFCLASS64 ? "64" : "32") + "-bit";
+#if __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  const unsigned char own_data = ELFDATA2LSB;
+#else
+  const unsigned char own_data = ELFDATA2MSB;
+#endif
+  if (eh.e_ident[EI_DATA] != own_data) return "an ELF file of the other byte order";
+  if (eh.e_type != ET_DYN) return "an ELF file that is not a shared library (e_type " + std::to_string(eh.e_type) + ")";
+  if (eh.e_phnum == 0 || eh.e_phentsize != sizeof(ElfW(Phdr))) return "an ELF file without valid program headers";
+  const std::uint64_t ph_bytes = std::uint64_t{eh.e_phnum} * eh.e_phentsize;
+  if (!Within(eh.e_phoff, ph_bytes, size))
+    return "its program headers end at byte " + std::to_string(eh.e_phoff + ph_bytes) + truncated;
+  if (eh.e_shnum != 0) {
+    const std::uint64_t sh_bytes = std::uint64_t{eh.e_shnum} * eh.e_shentsize;
+    if (!Within(eh.e_shoff, sh_bytes, size))
+      return "its section headers end at byte " + std::to_string(eh.e_shoff + sh_bytes) + truncated;
+  }
+  std::vector<ElfW(Phdr)> ph(eh.e_phnum);
+  if (!read_at(ph.data(), ph_bytes, eh.e_phoff)) return "cannot read the program headers";
+  for (std::size_t i = 0; i < ph.size(); ++i) {
+    if (ph[i].p_filesz == 0) continue;
+    if (!Within(ph[i].p_offset, ph[i].p_filesz, size))
+      return "its segment " + std::to_string(i) + " ends at byte " + std::to_string(ph[i].p_offset + ph[i].p_filesz) +
+             truncated;
+  }
+  return "";
+}
+
+}  // namespace
 
 // ---------------------------------------------------------------------------------------
 // Registry
@@ -69,6 +160,9 @@ PluginHost::PluginHost() : impl_(new Impl) { RegisterBuiltins(registry_); }
 PluginHost::~PluginHost() = default;
 
 void PluginHost::LoadLibrary(const std::string& path) {
+  const std::string bad = ElfProblem(path);
+  if (!bad.empty()) throw PluginError(path + ": cannot load library: " + bad +
+                      "; check that it was built for this Helmsman (rebuild or reinstall it)");
   boost::dll::shared_library lib;
   try {
     lib.load(path, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
@@ -124,16 +218,33 @@ void PluginHost::LoadLibrary(const std::string& path) {
 
 void PluginHost::LoadDirectory(const std::string& dir) {
   namespace fs = boost::filesystem;
-  if (!fs::is_directory(dir)) {
+  const std::string too_long = PathLengthProblem(dir);
+  if (!too_long.empty()) throw PluginError(dir + ": plugin directory: " + too_long);
+  boost::system::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
     throw PluginError(dir + ": plugin directory does not exist; build the plugins first "
                       "(tools/setup) or pass an existing --plugin-dir");
   }
   std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string n = e.path().filename().string();
-    if (n.rfind("libhelmsman_plugin_", 0) == 0 && e.path().extension() == ".so")
-      files.push_back(e.path().string());
+  fs::directory_iterator it(dir, ec), end;
+  for (; !ec && it != end; it.increment(ec)) {
+    const fs::path p = it->path();
+    const std::string n = p.filename().string();
+    if (n.rfind("libhelmsman_plugin_", 0) != 0 || p.extension() != ".so") continue;
+    // Only regular files (or links to them) are libraries: a FIFO would block dlopen, a
+    // directory or device cannot be one. Anything else is skipped with a warning.
+    struct stat st {};
+    if (::stat(p.c_str(), &st) != 0) {
+      warnings_.push_back(p.string() + ": skipped: cannot access it (" + std::strerror(errno) + ")");
+      continue;
+    }
+    if (!S_ISREG(st.st_mode)) {
+      warnings_.push_back(p.string() + ": skipped: it is " + FileTypeName(st.st_mode) + ", not a regular file");
+      continue;
+    }
+    files.push_back(p.string());
   }
+  if (ec) throw PluginError(dir + ": cannot read the plugin directory (" + ec.message() + ")");
   std::sort(files.begin(), files.end());
   for (const auto& f : files) LoadLibrary(f);
 }

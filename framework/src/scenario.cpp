@@ -188,6 +188,11 @@ struct ScenarioLoader {
     if (!what.empty())
       n.Fail(what, "the name is the default output directory out/<name>: give a name that is not '.' or '..' "
                    "and has no '/' or '\\'");
+    // out/<name> must be a valid path: one file-name component (InputLimits::kNameBytes).
+    if (name.size() > InputLimits::kNameBytes)
+      n.Fail("the scenario name has " + std::to_string(name.size()) + " bytes, longer than the file-name limit",
+             "the name is the default output directory out/<name>: at most " +
+                 std::to_string(InputLimits::kNameBytes) + " bytes");
   }
 
   // Vessel names prefix the columns of the CSV output (A.x_L) and the state names.
@@ -260,6 +265,20 @@ struct ScenarioLoader {
     };
     ic.dt_T = time_value("dt_T", "dt_s", false, 0.04);
     ic.t_end_T = time_value("t_end_T", "t_end_s", true, 0);
+    // At most max_steps steps (default 1e8, minutes of a small scenario): a mutated or
+    // mistyped time that would run for days is refused, not started. The count is formed in
+    // double (no integer overflow). `time.max_steps` is the explicit option for more; it is
+    // read only when present, so it does not appear among the keys suggested for a typo.
+    const double max_steps = t.yaml().IsMap() && t.yaml()["max_steps"] ? t.Number("max_steps", 1, 1e15) : 1e8;
+    const double steps = std::ceil(ic.t_end_T / ic.dt_T - 1e-9);
+    if (!(steps <= max_steps)) {
+      const std::string what = "the run would take " + FormatNumber(steps, 4) + " steps (" +
+                               TimeAsWritten(t, "t_end_T", "t_end_s", ic.t_end_T) + " / " +
+                               TimeAsWritten(t, "dt_T", "dt_s", ic.dt_T) + ")";
+      const std::string allowed = "at most " + FormatNumber(max_steps, 15) +
+                                  " steps are allowed: use a larger step or a shorter run, or raise time.max_steps";
+      t.Child(t.Has("t_end_s") ? "t_end_s" : "t_end_T").Fail(what, allowed);
+    }
     // One step must fit into the run (a longer one would end the run past t_end).
     if (ic.dt_T > ic.t_end_T) {
       const std::string what = "the step " + TimeAsWritten(t, "dt_T", "dt_s", ic.dt_T) + " is longer than the run, " +
@@ -315,8 +334,9 @@ struct ScenarioLoader {
         gn.Child("period_T").Fail("sample period is not a whole number of integration steps (dt_T = " +
                                       std::to_string(ic.dt_T) + ")",
                                   "use a multiple of dt_T");
-      slot.model = reg.Get<GuidanceLaw>(slot.type, gn.Child("type"))(
-          gn, Ctx(&s.vessels_[slot.vessel], slot.vessel));
+      BuildContext gctx = Ctx(&s.vessels_[slot.vessel], slot.vessel);
+      gctx.sensor_channels = s.vessels_[slot.vessel].channels;  // every sensor is loaded by now
+      slot.model = reg.Get<GuidanceLaw>(slot.type, gn.Child("type"))(gn, gctx);
       s.has_continuous_guidance_ = s.has_continuous_guidance_ || slot.model->HasContinuousPart();
       s.guidance_.push_back(std::move(slot));
       guidance_nodes.push_back(gn);
@@ -487,10 +507,10 @@ struct ScenarioLoader {
       for (const auto& c : specs) {
         const std::size_t k = L.CommandIndex(c.name);
         if (k == std::string::npos)
-          node.Child("type").Fail(who + " writes command '" + c.name + "' [" + c.unit + "], which no component of " +
-                                      where_v + " reads",
+          node.Child("type").Fail(who + " writes command '" + c.name + "'" + (c.unit.empty() ? "" : " [" + c.unit + "]") +
+                                      ", which no component of " + where_v + " reads",
                                   "commands read on " + v.name + ": " + Names(L.commands) +
-                                      " (name the command in the law's parameters, or add the actuator that reads it)");
+                                      " (name one of them in its parameters, or add the actuator that reads it)");
         written[k] = 1;
       }
     };
@@ -574,6 +594,8 @@ struct ScenarioLoader {
 
 }  // namespace helmsman
 
+#include <cstring>
+
 #include "helmsman/simulator.hpp"
 
 namespace helmsman {
@@ -623,8 +645,195 @@ std::unique_ptr<ScenarioData> Scenario::AllocateData() const {
 
 // ---------------------------------------------------------------------------------------
 // Run data and the derivative evaluation
+//
+// The evaluation below runs four or more times per integration step, so it allocates
+// nothing, copies no string and calls a model only when its result can change:
+//  * the constructor flattens the scenario into a Plan: one array of actuator calls, one of
+//    force-model calls, one entry per vessel with pointers to its hull, states, commands,
+//    signals and kinematics, so the hot loop follows no chain of slots and vectors;
+//  * cmd, signals and the world view are sized once here; each evaluation copies values
+//    into them in place;
+//  * without continuous guidance, scripted events (which see only T and the commands) are
+//    applied before the one actuator pass; with it, the second actuator pass runs only if
+//    guidance or events changed a command (else it would recompute the same numbers);
+//  * a vessel without force models keeps the effective speed of the actuator pass (its
+//    kin_before_forces, the motion its force models would see, is not maintained).
 
-ScenarioData::ScenarioData(const Scenario& s) : scenario_(s) {
+#if defined(__GNUC__)
+#define HELMSMAN_HOT_INLINE __attribute__((always_inline)) inline
+#define HELMSMAN_HIDDEN __attribute__((visibility("hidden")))
+#else
+#define HELMSMAN_HOT_INLINE inline
+#define HELMSMAN_HIDDEN
+#endif
+
+// Hidden: its (inline) methods are called directly, not through the PLT of libhelmsman.
+struct HELMSMAN_HIDDEN ScenarioData::Plan {
+  struct Act {
+    const Actuator* model;
+    std::size_t x;     // offset of its states
+    RunMemory* memory;
+  };
+  struct Force {
+    const ForceModel* model;
+    RunMemory* memory;
+  };
+  struct Ves {
+    const Hull* hull;
+    std::size_t x;                    // offset of the hull states
+    std::size_t hull_states;
+    const VesselSignals* defaults;
+    const std::vector<std::size_t>* written;  // the signals some component writes
+    VesselSignals* s;
+    Kinematics* k;
+    Kinematics* k_before_forces;
+    const Commands* held;
+    Commands* cmd;
+    std::size_t a0, a1, f0, f1;        // its ranges in acts and forces
+    bool scaled;                       // the hull's own L and T differ from the scenario's
+    double pos_scale, rate_scale;      // time_ratio * length_ratio, time_ratio * 1.0
+  };
+  struct Inter {
+    const InteractionModel* model;
+    const Hull *ha, *hb;
+    const Kinematics *ka, *kb;
+    VesselSignals *sa, *sb;
+    PairForces* held;
+    bool per_stage;
+  };
+  std::vector<Act> acts;
+  std::vector<Force> forces;
+  std::vector<Ves> ves;
+  std::vector<const Event*> events;
+  std::vector<Inter> inters;
+  bool continuous = false, any_forces = false;
+
+  // EvaluateOutputs() of `d` (defined below).
+  void Evaluate(ScenarioData& d, double Tn, const std::vector<double>& xs) const;
+  // The held commands into cmd.
+  HELMSMAN_HOT_INLINE void CopyHeld() const {
+    for (const Ves& v : ves) {
+      const std::size_t nc = v.held->v.size();
+      const double* h = v.held->v.data();
+      double* c = v.cmd->v.data();
+      for (std::size_t k = 0; k < nc; ++k) c[k] = h[k];
+    }
+  }
+  // Actuator outputs -> signals and kinematics of every vessel.
+  HELMSMAN_HOT_INLINE void ActuatorPass(double Tn, const double* X) const {
+    const Act* a_ = acts.data();
+    for (const Ves& v : ves) {
+      VesselSignals& s = *v.s;
+      s.X = s.Y = s.N = s.K = 0;
+      // Every evaluation starts from the defaults. Only a signal with a writer can differ
+      // from its default (components write the signals they declare), so only those are reset.
+      const double* def = v.defaults->v.data();
+      double* sv = s.v.data();
+      for (std::size_t k : *v.written) sv[k] = def[k];
+      const double* hx = X + v.x;
+      Kinematics& k = *v.k;
+      k = Kinematics{hx[0], hx[1], hx[2], hx[3], hx[4], hx[5]};
+      const Commands& c = *v.cmd;
+      for (std::size_t a = v.a0; a < v.a1; ++a) {
+        const ActuatorIO io{Tn, X + a_[a].x, a_[a].memory, c, k};
+        a_[a].model->Outputs(io, s);
+      }
+      // Stored as a whole (not k.u alone), so that the next whole-struct read of it is not
+      // held up by a partial store.
+      const double u = v.hull->EffectiveSpeed(hx, s);
+      k = Kinematics{hx[0], hx[1], hx[2], u, hx[4], hx[5]};
+    }
+  }
+  // Force models (with the effective speed after them), then interaction forces.
+  HELMSMAN_HOT_INLINE void ForcesAndInteractions(double Tn, const double* X) const {
+    if (any_forces) {
+      const Force* fs = forces.data();
+      for (const Ves& v : ves) {
+        // A vessel without force models keeps the effective speed of the actuator pass
+        // (nothing changed its signals since), and has no use for kin_before_forces.
+        if (v.f0 == v.f1) continue;
+        Kinematics& k = *v.k;
+        *v.k_before_forces = k;
+        VesselSignals& s = *v.s;
+        for (std::size_t f = v.f0; f < v.f1; ++f) fs[f].model->Apply(Tn, k, fs[f].memory, s);
+        const double u = v.hull->EffectiveSpeed(X + v.x, s);
+        k = Kinematics{k.x, k.y, k.psi, u, k.v, k.r};
+      }
+    }
+    for (const Inter& in : inters) {
+      if (in.per_stage) *in.held = in.model->Calc(Tn, VesselInfo{in.ha, *in.ka}, VesselInfo{in.hb, *in.kb});
+      const PairForces& f = *in.held;
+      in.sa->X += f.Xa; in.sa->Y += f.Ya; in.sa->N += f.Na;
+      in.sb->X += f.Xb; in.sb->Y += f.Yb; in.sb->N += f.Nb;
+    }
+  }
+  // Hull and actuator derivatives from the current outputs.
+  HELMSMAN_HOT_INLINE void StateDerivatives(double Tn, const double* X, double* D) const {
+    const Act* a_ = acts.data();
+    for (const Ves& v : ves) {
+      double* hd = D + v.x;
+      v.hull->Derivatives(Tn, X + v.x, *v.s, hd);
+      if (v.scaled) {
+        // The hull works in its own L and T; positions are in the scenario's lengths and all
+        // rates per scenario T: dT_own/dT = time_ratio, x = x_own * length_ratio.
+        for (std::size_t k = 0; k < v.hull_states; ++k) hd[k] *= k < 2 ? v.pos_scale : v.rate_scale;
+      }
+      const Commands& c = *v.cmd;
+      const Kinematics& k = *v.k;
+      for (std::size_t a = v.a0; a < v.a1; ++a) {
+        const ActuatorIO io{Tn, X + a_[a].x, a_[a].memory, c, k};
+        a_[a].model->Derivatives(io, *v.s, D + a_[a].x);
+      }
+    }
+  }
+};
+
+namespace {
+// Bitwise equality of two command sets (an unset command is NaN, equal to itself here).
+inline bool SameCommands(const Commands& a, const Commands& b) {
+  return a.v.size() == b.v.size() &&
+         (a.v.empty() || std::memcmp(a.v.data(), b.v.data(), a.v.size() * sizeof(double)) == 0);
+}
+}  // namespace
+
+// Order of one evaluation:
+//  1. actuator outputs (rudder angle, plant speed) with the held commands -> kinematics;
+//  2. continuous guidance parts (sensors measured now) and scripted events -> commands;
+//  3. if commands changed there, actuator outputs again (a plant may follow its command
+//     algebraically, e.g. the thesis's CDOT2 = SPDCTR(ADX, U01, U02));
+//  4. force models (their kin.u excludes the speed offsets they add), effective speed;
+//  5. interaction forces (held per step, or evaluated now).
+HELMSMAN_HOT_INLINE void ScenarioData::Plan::Evaluate(ScenarioData& d, double Tn, const std::vector<double>& xs) const {
+  CopyHeld();
+  if (!continuous) {
+    // Events see only T and the commands, and the first actuator pass would be recomputed
+    // after them: apply them first, then one pass.
+    for (const Event* e : events) e->Apply(Tn, d.cmd);
+    ActuatorPass(Tn, xs.data());
+  } else {
+    ActuatorPass(Tn, xs.data());
+    const auto& vs = d.scenario_.vessels();
+    const WorldView& w = d.RefreshWorld(Tn);
+    d.Measure(w);
+    const auto& gs = d.scenario_.guidance();
+    for (std::size_t g = 0; g < gs.size(); ++g) {
+      if (!gs[g].model->HasContinuousPart()) continue;
+      const std::size_t vi = gs[g].vessel;
+      GuidanceContext c{Tn, w, vi, d.measurements[vi], vs[vi].channels};
+      gs[g].model->EvaluateContinuous(c, d.guidance_memory[g].get(), d.cmd[vi]);
+    }
+    for (const Event* e : events) e->Apply(Tn, d.cmd);
+    // The same commands give the same outputs: recompute only if a command changed.
+    bool changed = false;
+    for (const Ves& v : ves) changed = changed || !SameCommands(*v.cmd, *v.held);
+    if (changed) ActuatorPass(Tn, xs.data());
+  }
+  ForcesAndInteractions(Tn, xs.data());
+}
+
+void ScenarioData::PlanDeleter::Destroy(void* p) { delete static_cast<Plan*>(p); }
+
+ScenarioData::ScenarioData(const Scenario& s) : scenario_(s), plan_(new Plan) {
   const std::size_t n = s.vessels().size();
   x = s.initial_state();
   held.resize(n);
@@ -646,76 +855,58 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s) {
   held_interaction.resize(s.interactions().size());
   for (const auto& g : s.guidance()) guidance_memory.push_back(g.model->AllocateMemory());
   for (const auto& m : s.monitors()) monitor_memory.push_back(m.model->AllocateMemory());
+  world_.vessels.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    world_.vessels.push_back(VesselInfo{s.vessels()[i].hull.get(), kin[i]});
+    world_.names.push_back(s.vessels()[i].name);
+    world_.commands.push_back(&cmd[i]);
+    world_.signals.push_back(&signals[i]);
+  }
+  // The plan: pointers into the vectors above, which are never resized after this.
+  Plan& p = *plan_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vessel& v = s.vessels()[i];
+    Plan::Ves pv{};
+    pv.hull = v.hull.get();
+    pv.x = v.hull_states.offset;
+    pv.hull_states = v.hull_states.specs.size();
+    pv.defaults = &v.signal_defaults;
+    pv.written = &v.recorded_signals;
+    pv.s = &signals[i];
+    pv.k = &kin[i];
+    pv.k_before_forces = &kin_before_forces[i];
+    pv.held = &held[i];
+    pv.cmd = &cmd[i];
+    pv.a0 = p.acts.size();
+    for (std::size_t a = 0; a < v.actuators.size(); ++a)
+      p.acts.push_back({v.actuators[a].model.get(), v.actuators[a].states.offset, actuator_memory[i][a].get()});
+    pv.a1 = p.acts.size();
+    pv.f0 = p.forces.size();
+    for (std::size_t f = 0; f < v.forces.size(); ++f) p.forces.push_back({v.forces[f].model.get(), force_memory[i][f].get()});
+    pv.f1 = p.forces.size();
+    pv.scaled = v.time_ratio != 1.0 || v.length_ratio != 1.0;
+    pv.pos_scale = v.time_ratio * v.length_ratio;
+    pv.rate_scale = v.time_ratio * 1.0;
+    p.any_forces = p.any_forces || !v.forces.empty();
+    p.ves.push_back(pv);
+  }
+  for (const auto& e : s.events()) p.events.push_back(e.model.get());
+  const auto& ins = s.interactions();
+  for (std::size_t j = 0; j < ins.size(); ++j) {
+    const auto& in = ins[j];
+    p.inters.push_back({in.model.get(), s.vessels()[in.a].hull.get(), s.vessels()[in.b].hull.get(), &kin[in.a],
+                        &kin[in.b], &signals[in.a], &signals[in.b], &held_interaction[j], !in.per_step});
+  }
+  p.continuous = s.has_continuous_guidance();
 }
 
 void ScenarioData::ActuatorOutputs(double Tn, const std::vector<double>& xs) {
-  const auto& vs = scenario_.vessels();
-  for (std::size_t i = 0; i < vs.size(); ++i) {
-    const Vessel& v = vs[i];
-    VesselSignals& s = signals[i];
-    s.X = s.Y = s.N = s.K = 0;
-    std::copy(v.signal_defaults.v.begin(), v.signal_defaults.v.end(), s.v.begin());
-    const double* hx = xs.data() + v.hull_states.offset;
-    Kinematics& k = kin[i];
-    k = Kinematics{hx[0], hx[1], hx[2], hx[3], hx[4], hx[5]};
-    for (std::size_t a = 0; a < v.actuators.size(); ++a) {
-      const auto& slot = v.actuators[a];
-      ActuatorIO io{Tn, xs.data() + slot.states.offset, actuator_memory[i][a].get(), cmd[i], k};
-      slot.model->Outputs(io, s);
-    }
-    k.u = v.hull->EffectiveSpeed(hx, s);
-  }
+  plan_->ActuatorPass(Tn, xs.data());
 }
 
-// Order of one evaluation:
-//  1. actuator outputs (rudder angle, plant speed) with the held commands -> kinematics;
-//  2. continuous guidance parts (sensors measured now) and scripted events -> commands;
-//  3. if commands changed there, actuator outputs again (a plant may follow its command
-//     algebraically, e.g. the thesis's CDOT2 = SPDCTR(ADX, U01, U02));
-//  4. force models (their kin.u excludes the speed offsets they add), effective speed;
-//  5. interaction forces (held per step, or evaluated now).
-void ScenarioData::EvaluateOutputs(double Tn, const std::vector<double>& xs) {
-  const auto& vs = scenario_.vessels();
-  cmd = held;
-  ActuatorOutputs(Tn, xs);
-  if (scenario_.has_continuous_guidance()) {
-    WorldView w = World();
-    w.T = Tn;
-    Measure(w);
-    const auto& gs = scenario_.guidance();
-    for (std::size_t g = 0; g < gs.size(); ++g) {
-      if (!gs[g].model->HasContinuousPart()) continue;
-      const std::size_t vi = gs[g].vessel;
-      GuidanceContext c{Tn, w, vi, measurements[vi], vs[vi].channels};
-      gs[g].model->EvaluateContinuous(c, guidance_memory[g].get(), cmd[vi]);
-    }
-  }
-  for (const auto& e : scenario_.events()) e.model->Apply(Tn, cmd);
-  if (scenario_.has_continuous_guidance() || !scenario_.events().empty()) ActuatorOutputs(Tn, xs);
-  for (std::size_t i = 0; i < vs.size(); ++i) {
-    const Vessel& v = vs[i];
-    VesselSignals& s = signals[i];
-    Kinematics& k = kin[i];
-    const double* hx = xs.data() + v.hull_states.offset;
-    kin_before_forces[i] = k;
-    for (std::size_t f = 0; f < v.forces.size(); ++f)
-      v.forces[f].model->Apply(Tn, k, force_memory[i][f].get(), s);
-    k.u = v.hull->EffectiveSpeed(hx, s);
-  }
-  const auto& ins = scenario_.interactions();
-  for (std::size_t j = 0; j < ins.size(); ++j) {
-    const auto& in = ins[j];
-    if (!in.per_step) {
-      held_interaction[j] = in.model->Calc(Tn, VesselInfo{vs[in.a].hull.get(), kin[in.a]},
-                                           VesselInfo{vs[in.b].hull.get(), kin[in.b]});
-    }
-    const PairForces& p = held_interaction[j];
-    signals[in.a].X += p.Xa; signals[in.a].Y += p.Ya; signals[in.a].N += p.Na;
-    signals[in.b].X += p.Xb; signals[in.b].Y += p.Yb; signals[in.b].N += p.Nb;
-  }
-}
+void ScenarioData::EvaluateOutputs(double Tn, const std::vector<double>& xs) { plan_->Evaluate(*this, Tn, xs); }
 
-void ScenarioData::Measure() { Measure(World()); }
+void ScenarioData::Measure() { Measure(RefreshWorld(T)); }
 
 void ScenarioData::Measure(const WorldView& w) {
   for (std::size_t i = 0; i < scenario_.vessels().size(); ++i)
@@ -724,35 +915,25 @@ void ScenarioData::Measure(const WorldView& w) {
 }
 
 void ScenarioData::Derivatives(double Tn, const std::vector<double>& xs, std::vector<double>& dx) {
-  EvaluateOutputs(Tn, xs);
-  const auto& vs = scenario_.vessels();
-  for (std::size_t i = 0; i < vs.size(); ++i) {
-    const Vessel& v = vs[i];
-    double* hd = dx.data() + v.hull_states.offset;
-    v.hull->Derivatives(Tn, xs.data() + v.hull_states.offset, signals[i], hd);
-    if (v.time_ratio != 1.0 || v.length_ratio != 1.0) {
-      // The hull works in its own L and T; positions are in the scenario's lengths and all
-      // rates per scenario T: dT_own/dT = time_ratio, x = x_own * length_ratio.
-      const std::size_t n = v.hull_states.specs.size();
-      for (std::size_t k = 0; k < n; ++k) hd[k] *= v.time_ratio * (k < 2 ? v.length_ratio : 1.0);
-    }
-    for (std::size_t a = 0; a < v.actuators.size(); ++a) {
-      const auto& slot = v.actuators[a];
-      ActuatorIO io{Tn, xs.data() + slot.states.offset, actuator_memory[i][a].get(), cmd[i], kin[i]};
-      slot.model->Derivatives(io, signals[i], dx.data() + slot.states.offset);
-    }
-  }
+  const Plan& p = *plan_;
+  p.Evaluate(*this, Tn, xs);
+  p.StateDerivatives(Tn, xs.data(), dx.data());
+}
+
+void ScenarioData::DerivativesFromOutputs(double Tn, const std::vector<double>& xs, std::vector<double>& dx) {
+  plan_->StateDerivatives(Tn, xs.data(), dx.data());
+}
+
+const WorldView& ScenarioData::RefreshWorld(double Tw) {
+  world_.T = Tw;
+  for (std::size_t i = 0; i < world_.vessels.size(); ++i) world_.vessels[i].kin = kin[i];
+  return world_;
 }
 
 WorldView ScenarioData::World() const {
-  WorldView w;
+  WorldView w = world_;
   w.T = T;
-  for (std::size_t i = 0; i < scenario_.vessels().size(); ++i) {
-    w.vessels.push_back(VesselInfo{scenario_.vessels()[i].hull.get(), kin[i]});
-    w.names.push_back(scenario_.vessels()[i].name);
-    w.commands.push_back(&cmd[i]);
-    w.signals.push_back(&signals[i]);
-  }
+  for (std::size_t i = 0; i < w.vessels.size(); ++i) w.vessels[i].kin = kin[i];
   return w;
 }
 
@@ -788,7 +969,8 @@ void ScenarioData::SetTunable(const std::string& path, double v) {
   const auto& gs = scenario_.guidance();
   std::size_t idx = gs.size();
   if (!sel.empty() && sel.find_first_not_of("0123456789") == std::string::npos) {
-    idx = static_cast<std::size_t>(std::stoul(sel));
+    // An index of more than 9 digits is out of range anyway (and too large for stoul).
+    if (sel.size() <= 9) idx = static_cast<std::size_t>(std::stoul(sel));
   } else {
     for (std::size_t i = 0; i < gs.size(); ++i)
       if (gs[i].id == sel) idx = i;

@@ -1,8 +1,10 @@
 #include "helmsman/simulator.hpp"
 
-#include <boost/numeric/odeint.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <sstream>
 
 #include "helmsman/units.hpp"
@@ -10,72 +12,132 @@
 namespace helmsman {
 namespace {
 
-// Classical fourth-order Runge-Kutta from Boost.odeint.
-class Rk4Stepper : public Stepper {
- public:
-  void Step(const DerivFn& f, double T, double h, std::vector<double>& x) override {
-    stepper_.do_step([&](const std::vector<double>& xs, std::vector<double>& dx, double t) { f(t, xs, dx); },
-                     x, T, h);
-  }
+// ---------------------------------------------------------------------------------------
+// The fixed-step schemes, written once as templates over the derivative function so that
+// Simulate() calls ScenarioData directly (no std::function, no virtual stepper) and the
+// public Stepper classes (MakeStepper) share the very same arithmetic.
+//
+// f(T, x, dxdT, first): `first` is true for the one evaluation at the step's own (T, x),
+// which Simulate() may answer from outputs it already has.
 
- private:
-  boost::numeric::odeint::runge_kutta4<std::vector<double>> stepper_;
+// The derivative functions write dx/dT element by element; loading those elements two at a
+// time right after (vectorised combination loops) stalls on store forwarding, which costs
+// more than the vector arithmetic saves at these state sizes. Keep the loops scalar.
+#if defined(__GNUC__) && !defined(__clang__)
+#define HELMSMAN_SCALAR_LOOPS __attribute__((optimize("no-tree-vectorize")))
+#else
+#define HELMSMAN_SCALAR_LOOPS
+#endif
+
+struct StepWork {
+  std::vector<double> k1, k2, k3, k4, t, q;
+  void Size(std::size_t n) {
+    if (k1.size() == n) return;
+    for (auto* v : {&k1, &k2, &k3, &k4, &t, &q}) v->assign(n, 0.0);
+  }
 };
+
+// Classical fourth-order Runge-Kutta, with exactly the operations of Boost.odeint's
+// runge_kutta4 (explicit_generic_rk with its Butcher tableau: every stage state is
+// 1*x + (a_j*dt)*k_j summed left to right, zero coefficients included, stage times
+// t + c_i*dt), so results are bitwise those of odeint.
+template <class F>
+HELMSMAN_SCALAR_LOOPS void StepRk4(F& f, double T, double h, std::vector<double>& x, StepWork& w) {
+  const std::size_t n = x.size();
+  w.Size(n);
+  const double *k1 = w.k1.data(), *k2 = w.k2.data(), *k3 = w.k3.data(), *k4 = w.k4.data();
+  double* t = w.t.data();
+  const double a_half = (1.0 / 2.0) * h, a_zero = 0.0 * h, a_one = 1.0 * h;
+  const double b16 = (1.0 / 6.0) * h, b13 = (1.0 / 3.0) * h;
+  f(T, x, w.k1, true);
+  for (std::size_t i = 0; i < n; ++i) t[i] = 1.0 * x[i] + a_half * k1[i];
+  f(T + (1.0 / 2.0) * h, w.t, w.k2, false);
+  for (std::size_t i = 0; i < n; ++i) t[i] = 1.0 * x[i] + a_zero * k1[i] + a_half * k2[i];
+  f(T + (1.0 / 2.0) * h, w.t, w.k3, false);
+  for (std::size_t i = 0; i < n; ++i) t[i] = 1.0 * x[i] + a_zero * k1[i] + a_zero * k2[i] + a_one * k3[i];
+  f(T + 1.0 * h, w.t, w.k4, false);
+  for (std::size_t i = 0; i < n; ++i) x[i] = 1.0 * x[i] + b16 * k1[i] + b13 * k2[i] + b13 * k3[i] + b16 * k4[i];
+}
 
 // Runge-Kutta-Gill exactly as the thesis's RKLDEQ (seed lines 3930-4160), including its
 // Q registers (Gill's round-off compensation). Derivatives at x, x+h/2, x+h/2, x+h.
-class GillStepper : public Stepper {
- public:
-  void Step(const DerivFn& f, double T, double h, std::vector<double>& y) override {
-    const std::size_t n = y.size();
-    q_.assign(n, 0.0);
-    k_.resize(n);
-    const double h2 = h / 2, h3 = 2 * h, h6 = h / 6;
-    const double a[3] = {0.5, 0.2928932188134525, 1.7071067811865475};
-    const double xs[3] = {T, T + h2, T + h2};
-    for (int stage = 0; stage < 3; ++stage) {
-      f(xs[stage], y, k_);
-      const double A = a[stage];
-      for (std::size_t l = 0; l < n; ++l) {  // label 5 of RKLDEQ
-        y[l] += A * (h * k_[l] - q_[l]);
-        q_[l] = h3 * A * k_[l] + (1 - 3 * A) * q_[l];
-      }
+template <class F>
+HELMSMAN_SCALAR_LOOPS void StepGill(F& f, double T, double h, std::vector<double>& y, StepWork& w) {
+  const std::size_t n = y.size();
+  w.Size(n);
+  std::fill(w.q.begin(), w.q.end(), 0.0);
+  double *q = w.q.data(), *k = w.k1.data();
+  const double h2 = h / 2, h3 = 2 * h, h6 = h / 6;
+  const double a[3] = {0.5, 0.2928932188134525, 1.7071067811865475};
+  const double xs[3] = {T, T + h2, T + h2};
+  for (int stage = 0; stage < 3; ++stage) {
+    f(xs[stage], y, w.k1, stage == 0);
+    const double A = a[stage];
+    for (std::size_t l = 0; l < n; ++l) {  // label 5 of RKLDEQ
+      y[l] += A * (h * k[l] - q[l]);
+      q[l] = h3 * A * k[l] + (1 - 3 * A) * q[l];
     }
-    f(T + h, y, k_);
-    for (std::size_t i = 0; i < n; ++i) y[i] += h6 * k_[i] - q_[i] / 3;  // label 4
   }
-
- private:
-  std::vector<double> q_, k_;
-};
+  f(T + h, y, w.k1, false);
+  for (std::size_t i = 0; i < n; ++i) y[i] += h6 * k[i] - q[i] / 3;  // label 4
+}
 
 // DSL "INTEG TRAPZ" (Program #1, seed line 6088): the trapezoidal predictor-corrector
 // (Heun's method), second order.
-class TrapzStepper : public Stepper {
+template <class F>
+HELMSMAN_SCALAR_LOOPS void StepTrapz(F& f, double T, double h, std::vector<double>& x, StepWork& w) {
+  const std::size_t n = x.size();
+  w.Size(n);
+  double *k1 = w.k1.data(), *k2 = w.k2.data(), *xp = w.t.data();
+  f(T, x, w.k1, true);
+  for (std::size_t i = 0; i < n; ++i) xp[i] = x[i] + h * k1[i];
+  f(T + h, w.t, w.k2, false);
+  for (std::size_t i = 0; i < n; ++i) x[i] += 0.5 * h * (k1[i] + k2[i]);
+}
+
+template <class F>
+HELMSMAN_SCALAR_LOOPS void StepEuler(F& f, double T, double h, std::vector<double>& x, StepWork& w) {
+  const std::size_t n = x.size();
+  w.Size(n);
+  f(T, x, w.k1, true);
+  const double* k = w.k1.data();
+  for (std::size_t i = 0; i < n; ++i) x[i] += h * k[i];
+}
+
+enum class Scheme { kRk4, kGill, kTrapz, kEuler };
+
+Scheme ParseScheme(const std::string& name) {
+  if (name == "rk4") return Scheme::kRk4;
+  if (name == "rk_gill") return Scheme::kGill;
+  if (name == "trapz") return Scheme::kTrapz;
+  if (name == "euler") return Scheme::kEuler;
+  std::string list;
+  for (const auto& k : KnownSteppers()) list += (list.empty() ? "" : ", ") + k;
+  throw ConfigError("unknown integrator '" + name + "'; known integrators: " + list);
+}
+
+template <class F>
+void StepWith(Scheme s, F& f, double T, double h, std::vector<double>& x, StepWork& w) {
+  switch (s) {
+    case Scheme::kRk4: StepRk4(f, T, h, x, w); return;
+    case Scheme::kGill: StepGill(f, T, h, x, w); return;
+    case Scheme::kTrapz: StepTrapz(f, T, h, x, w); return;
+    case Scheme::kEuler: StepEuler(f, T, h, x, w); return;
+  }
+}
+
+// The public steppers: the same templates behind a DerivFn.
+class SchemeStepper : public Stepper {
  public:
+  explicit SchemeStepper(Scheme s) : scheme_(s) {}
   void Step(const DerivFn& f, double T, double h, std::vector<double>& x) override {
-    const std::size_t n = x.size();
-    k1_.resize(n); k2_.resize(n); xp_.resize(n);
-    f(T, x, k1_);
-    for (std::size_t i = 0; i < n; ++i) xp_[i] = x[i] + h * k1_[i];
-    f(T + h, xp_, k2_);
-    for (std::size_t i = 0; i < n; ++i) x[i] += 0.5 * h * (k1_[i] + k2_[i]);
+    auto g = [&f](double t, const std::vector<double>& xs, std::vector<double>& dx, bool) { f(t, xs, dx); };
+    StepWith(scheme_, g, T, h, x, work_);
   }
 
  private:
-  std::vector<double> k1_, k2_, xp_;
-};
-
-class EulerStepper : public Stepper {
- public:
-  void Step(const DerivFn& f, double T, double h, std::vector<double>& x) override {
-    k_.resize(x.size());
-    f(T, x, k_);
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] += h * k_[i];
-  }
-
- private:
-  std::vector<double> k_;
+  Scheme scheme_;
+  StepWork work_;
 };
 
 std::string StateDump(const Scenario& s, const std::vector<double>& x) {
@@ -90,13 +152,7 @@ std::string StateDump(const Scenario& s, const std::vector<double>& x) {
 std::vector<std::string> KnownSteppers() { return {"euler", "rk4", "rk_gill", "trapz"}; }
 
 std::unique_ptr<Stepper> MakeStepper(const std::string& name) {
-  if (name == "rk4") return std::make_unique<Rk4Stepper>();
-  if (name == "rk_gill") return std::make_unique<GillStepper>();
-  if (name == "trapz") return std::make_unique<TrapzStepper>();
-  if (name == "euler") return std::make_unique<EulerStepper>();
-  std::string list;
-  for (const auto& k : KnownSteppers()) list += (list.empty() ? "" : ", ") + k;
-  throw ConfigError("unknown integrator '" + name + "'; known integrators: " + list);
+  return std::make_unique<SchemeStepper>(ParseScheme(name));
 }
 
 std::vector<std::string> RecordColumns(const Scenario& s) {
@@ -131,122 +187,218 @@ std::vector<std::string> RecordColumns(const Scenario& s) {
 
 namespace {
 
-void RecordRow(const Scenario& s, ScenarioData& d, std::vector<double>& row) {
-  row.clear();
-  row.push_back(d.T * s.time_scale_s());
-  row.push_back(d.T);
+// The recorded row's layout, taken once at the start of a run: how many extra values each
+// component writes (its RecordColumns() builds strings, so it is not asked per row).
+struct RecordPlan {
+  std::size_t width = 0;
+  std::vector<std::size_t> hull;                 // [vessel]
+  std::vector<std::vector<std::size_t>> actuator;  // [vessel][actuator]
+  std::vector<std::vector<std::size_t>> force;     // [vessel][force]
+  std::vector<std::size_t> guidance;             // [law]
+
+  RecordPlan(const Scenario& s, std::size_t columns) : width(columns) {
+    for (const auto& v : s.vessels()) {
+      hull.push_back(v.hull->RecordColumns().names.size());
+      actuator.emplace_back();
+      for (const auto& a : v.actuators) actuator.back().push_back(a.model->RecordColumns().names.size());
+      force.emplace_back();
+      for (const auto& f : v.forces) force.back().push_back(f.model->RecordColumns().names.size());
+    }
+    for (const auto& g : s.guidance()) guidance.push_back(g.model->RecordColumns().names.size());
+  }
+};
+
+// Fills `row` (already plan.width long) in place: no allocation per recorded row. Each
+// component's extra values are written straight into their span, zeroed first.
+void RecordRow(const Scenario& s, ScenarioData& d, const RecordPlan& plan, std::vector<double>& row) {
+  double* o = row.data();
+  auto span = [&o](std::size_t n) {
+    double* p = o;
+    for (std::size_t k = 0; k < n; ++k) p[k] = 0.0;
+    o += n;
+    return p;
+  };
+  *o++ = d.T * s.time_scale_s();
+  *o++ = d.T;
   const auto& vs = s.vessels();
   for (std::size_t i = 0; i < vs.size(); ++i) {
     const Vessel& v = vs[i];
     const Kinematics& k = d.kin[i];
-    row.insert(row.end(), {k.x, k.y, k.psi * kRadToDeg, k.u, k.v, k.r});
-    if (std::size_t n = v.hull->RecordColumns().names.size()) {
-      std::vector<double> extra(n, 0.0);
-      v.hull->Record(d.x.data() + v.hull_states.offset, d.signals[i], extra.data());
-      row.insert(row.end(), extra.begin(), extra.end());
-    }
-    row.push_back(k.u * v.hull->speed_kt());
-    row.insert(row.end(), d.cmd[i].v.begin(), d.cmd[i].v.end());
-    for (std::size_t sk : v.recorded_signals) row.push_back(d.signals[i].v[sk]);
+    *o++ = k.x;
+    *o++ = k.y;
+    *o++ = k.psi * kRadToDeg;
+    *o++ = k.u;
+    *o++ = k.v;
+    *o++ = k.r;
+    if (std::size_t n = plan.hull[i]) v.hull->Record(d.x.data() + v.hull_states.offset, d.signals[i], span(n));
+    *o++ = k.u * v.hull->speed_kt();
+    for (double c : d.cmd[i].v) *o++ = c;
+    for (std::size_t sk : v.recorded_signals) *o++ = d.signals[i].v[sk];
     for (std::size_t a = 0; a < v.actuators.size(); ++a) {
       const auto& slot = v.actuators[a];
       const double* ax = d.x.data() + slot.states.offset;
-      row.insert(row.end(), ax, ax + slot.states.specs.size());
-      std::size_t n = slot.model->RecordColumns().names.size();
-      if (n) {
-        std::vector<double> extra(n, 0.0);
-        ActuatorIO io{d.T, ax, d.actuator_memory[i][a].get(), d.cmd[i], k};
-        slot.model->Record(io, extra.data());
-        row.insert(row.end(), extra.begin(), extra.end());
+      for (std::size_t j = 0; j < slot.states.specs.size(); ++j) *o++ = ax[j];
+      if (std::size_t n = plan.actuator[i][a]) {
+        const ActuatorIO io{d.T, ax, d.actuator_memory[i][a].get(), d.cmd[i], k};
+        slot.model->Record(io, span(n));
       }
     }
-    for (std::size_t f = 0; f < v.forces.size(); ++f) {
-      std::size_t n = v.forces[f].model->RecordColumns().names.size();
-      if (n) {
-        std::vector<double> extra(n, 0.0);
-        v.forces[f].model->Record(d.T, k, d.force_memory[i][f].get(), extra.data());
-        row.insert(row.end(), extra.begin(), extra.end());
-      }
-    }
-    row.insert(row.end(), d.measurements[i].begin(), d.measurements[i].end());
+    for (std::size_t f = 0; f < v.forces.size(); ++f)
+      if (std::size_t n = plan.force[i][f]) v.forces[f].model->Record(d.T, k, d.force_memory[i][f].get(), span(n));
+    for (double m : d.measurements[i]) *o++ = m;
   }
   const auto& ins = s.interactions();
   for (std::size_t j = 0; j < ins.size(); ++j) {
     const PairForces& p = d.held_interaction[j];
-    row.insert(row.end(), {p.Xa, p.Ya, p.Na, p.Xb, p.Yb, p.Nb});
+    for (double f : {p.Xa, p.Ya, p.Na, p.Xb, p.Yb, p.Nb}) *o++ = f;
   }
   for (std::size_t i = 1; i < vs.size(); ++i) {
     const RelativePosition rp = Relative(d.kin[0], d.kin[i]);
-    row.push_back(rp.ahead);
-    row.push_back(rp.starboard);
+    *o++ = rp.ahead;
+    *o++ = rp.starboard;
   }
   const auto& gs = s.guidance();
-  for (std::size_t g = 0; g < gs.size(); ++g) {
-    std::size_t n = gs[g].model->RecordColumns().names.size();
-    if (n) {
-      std::vector<double> extra(n, 0.0);
-      gs[g].model->Record(d.guidance_memory[g].get(), extra.data());
-      row.insert(row.end(), extra.begin(), extra.end());
-    }
-  }
+  for (std::size_t g = 0; g < gs.size(); ++g)
+    if (std::size_t n = plan.guidance[g]) gs[g].model->Record(d.guidance_memory[g].get(), span(n));
+  if (static_cast<std::size_t>(o - row.data()) != plan.width)
+    throw InternalError("recorded row has " + std::to_string(o - row.data()) + " values for " +
+                        std::to_string(plan.width) + " columns");
+}
+
+bool SameCommands(const Commands& a, const Commands& b) {
+  return a.v.size() == b.v.size() &&
+         (a.v.empty() || std::memcmp(a.v.data(), b.v.data(), a.v.size() * sizeof(double)) == 0);
 }
 
 }  // namespace
 
+// The step loop. Every evaluation of the outputs (EvaluateOutputs) is a pure function of
+// (T, x, the held commands, the run memories, the held per-step interaction forces), so the
+// loop keeps a flag `valid`: the outputs in `d` are what EvaluateOutputs(d.T, d.x) would
+// give now. An evaluation is skipped when nothing reads it (no guidance sample, record,
+// monitor, per-step model or force model at this step) or when `valid` says it would
+// reproduce the outputs `d` already holds; the integrator's first stage at (T_k, x_k) reuses
+// them too. Models can only carry state from one call to the next in their RunMemory
+// (their methods are const), so the outputs after EndStep() are still valid when no
+// actuator and no force model has run memory, and after a guidance sample when the law has
+// no continuous part and the held commands did not change. The numbers are bitwise those
+// of evaluating everything every time.
 RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
                    const std::function<void(double T)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const IntegratorConfig& ic = s.integrator();
-  auto stepper = MakeStepper(ic.scheme);
+  const Scheme scheme = ParseScheme(ic.scheme);
   const double h = ic.dt_T;
   const long nsteps = static_cast<long>(std::ceil(ic.t_end_T / h - 1e-9));
-  DerivFn f = [&d](double T, const std::vector<double>& x, std::vector<double>& dx) {
-    d.Derivatives(T, x, dx);
-  };
+  const auto& vs = s.vessels();
+  const auto& ins = s.interactions();
+  const auto& gs = s.guidance();
+  const auto& ms = s.monitors();
+
+  // What this run has, decided once. BeginStep() and EndStep() can only change a model's
+  // run memory (model objects are immutable, model.hpp): without any, they change nothing
+  // and are not called, and neither is the evaluation at T_k+1 that EndStep() needs.
+  bool memoryless = true, force_memory = false, per_step_interactions = false;
+  for (std::size_t i = 0; i < vs.size(); ++i) {
+    for (const auto& m : d.actuator_memory[i]) memoryless = memoryless && !m;
+    for (const auto& m : d.force_memory[i]) force_memory = force_memory || m;
+  }
+  memoryless = memoryless && !force_memory;
+  const bool has_forces = force_memory;  // force models whose BeginStep() must see T_k
+  for (const auto& in : ins) per_step_interactions = per_step_interactions || in.per_step;
+  std::vector<char> continuous(gs.size());
+  for (std::size_t g = 0; g < gs.size(); ++g) continuous[g] = gs[g].model->HasContinuousPart();
+  std::vector<Commands> held_before = gs.empty() ? std::vector<Commands>{} : d.held;
+
+  std::unique_ptr<RecordPlan> plan;
   std::vector<double> row;
+  if (rec) {
+    std::vector<std::string> cols = RecordColumns(s);
+    plan = std::make_unique<RecordPlan>(s, cols.size());
+    row.assign(cols.size(), 0.0);
+    rec->Begin(cols);
+  }
+
+  // progress() is for display: about a thousand calls per run, not one per step (a caller
+  // that asks the terminal something in it would otherwise pay for a system call per step).
+  const long progress_stride = std::max(1L, nsteps / 1000);
+  const double blowup = std::min(ic.blowup_limit, std::numeric_limits<double>::max());
+  bool valid = false;
+  auto deriv = [&d, &valid](double T, const std::vector<double>& x, std::vector<double>& dx, bool first) {
+    if (first && valid) d.DerivativesFromOutputs(T, x, dx);
+    else d.Derivatives(T, x, dx);
+  };
+  StepWork work;
   RunResult res;
-  if (rec) rec->Begin(RecordColumns(s));
   try {
     for (d.step = 0;; ++d.step) {
       d.T = d.step * h;
-      // Outputs, per-step models and guidance at T_k.
-      d.EvaluateOutputs(d.T, d.x);
-      const auto& ins = s.interactions();
-      for (std::size_t j = 0; j < ins.size(); ++j) {
-        if (!ins[j].per_step) continue;
-        const auto& in = ins[j];
-        d.held_interaction[j] = in.model->Calc(d.T, VesselInfo{s.vessels()[in.a].hull.get(), d.kin[in.a]},
-                                               VesselInfo{s.vessels()[in.b].hull.get(), d.kin[in.b]});
+      const bool last = d.step == nsteps;
+      const bool record = rec && (d.step % ic.record_every == 0 || last);
+      bool due = false;
+      for (const auto& g : gs) due = due || d.step % g.period_steps == 0;
+      if (record || due || last || per_step_interactions || has_forces || !ms.empty()) {
+        // Outputs, per-step models and guidance at T_k.
+        if (!valid) {
+          d.EvaluateOutputs(d.T, d.x);
+          valid = true;
+        }
+        for (std::size_t j = 0; j < ins.size(); ++j) {
+          if (!ins[j].per_step) continue;
+          const auto& in = ins[j];
+          d.held_interaction[j] = in.model->Calc(d.T, VesselInfo{vs[in.a].hull.get(), d.kin[in.a]},
+                                                 VesselInfo{vs[in.b].hull.get(), d.kin[in.b]});
+          valid = false;  // the signals hold the previous step's forces
+        }
+        d.Measure();
+        if (!ms.empty()) {
+          const WorldView& w = d.RefreshWorld(d.T);
+          for (std::size_t m = 0; m < ms.size(); ++m) ms[m].model->Check(w, d.monitor_memory[m].get(), res.events);
+        }
+        bool sampled = false, changed = false;
+        for (std::size_t g = 0; g < gs.size(); ++g) {
+          if (d.step % gs[g].period_steps != 0) continue;
+          const std::size_t vi = gs[g].vessel;
+          const WorldView& w = d.RefreshWorld(d.T);
+          GuidanceContext c{d.T, w, vi, d.measurements[vi], vs[vi].channels};
+          gs[g].model->Update(c, d.guidance_memory[g].get(), d.held[vi]);
+          sampled = true;
+          changed = changed || continuous[g];  // its continuous part reads the memory just updated
+        }
+        if (sampled) {
+          for (std::size_t i = 0; i < vs.size(); ++i) {
+            if (SameCommands(d.held[i], held_before[i])) continue;
+            changed = true;
+            std::copy(d.held[i].v.begin(), d.held[i].v.end(), held_before[i].v.begin());
+          }
+          if (changed) valid = false;
+          // So that the recorded row (and the force models' BeginStep) see the new commands.
+          if (!valid && (record || has_forces || last)) {
+            d.EvaluateOutputs(d.T, d.x);
+            valid = true;
+          }
+        }
+        if (record) {
+          RecordRow(s, d, *plan, row);
+          rec->Row(row);
+        }
       }
-      d.Measure();
-      if (!s.monitors().empty()) {
-        const WorldView w = d.World();
-        for (std::size_t m = 0; m < s.monitors().size(); ++m)
-          s.monitors()[m].model->Check(w, d.monitor_memory[m].get(), res.events);
+      if (last) break;
+      if (progress && d.step % progress_stride == 0) progress(d.T);
+      if (has_forces) {
+        for (std::size_t i = 0; i < vs.size(); ++i)
+          for (std::size_t f2 = 0; f2 < vs[i].forces.size(); ++f2)
+            vs[i].forces[f2].model->BeginStep(d.T, d.kin[i], d.force_memory[i][f2].get());
+        if (!memoryless) valid = false;
       }
-      const auto& gs = s.guidance();
-      bool sampled = false;
-      for (std::size_t g = 0; g < gs.size(); ++g) {
-        if (d.step % gs[g].period_steps != 0) continue;
-        const std::size_t vi = gs[g].vessel;
-        WorldView w = d.World();
-        GuidanceContext c{d.T, w, vi, d.measurements[vi], s.vessels()[vi].channels};
-        gs[g].model->Update(c, d.guidance_memory[g].get(), d.held[vi]);
-        sampled = true;
-      }
-      if (sampled) d.EvaluateOutputs(d.T, d.x);  // so that the recorded row shows the new commands
-      if (rec && (d.step % ic.record_every == 0 || d.step == nsteps)) {
-        RecordRow(s, d, row);
-        rec->Row(row);
-      }
-      if (d.step == nsteps) break;
-      if (progress) progress(d.T);
-      for (std::size_t i = 0; i < s.vessels().size(); ++i)
-        for (std::size_t f2 = 0; f2 < s.vessels()[i].forces.size(); ++f2)
-          s.vessels()[i].forces[f2].model->BeginStep(d.T, d.kin[i], d.force_memory[i][f2].get());
-      stepper->Step(f, d.T, h, d.x);
+      StepWith(scheme, deriv, d.T, h, d.x, work);
+      valid = false;
       const double Tn = (d.step + 1) * h;
-      for (std::size_t k = 0; k < d.x.size(); ++k) {
+      // NaN, Inf or blow-up: |x| <= limit is false for all three (with the limit capped at
+      // the largest double, so that an infinite limit still catches Inf).
+      bool bad = false;
+      for (double xk : d.x) bad = bad || !(std::fabs(xk) <= blowup);
+      for (std::size_t k = 0; bad && k < d.x.size(); ++k) {
         if (!std::isfinite(d.x[k]) || std::fabs(d.x[k]) > ic.blowup_limit) {
           std::ostringstream os;
           os.precision(10);
@@ -258,12 +410,13 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
           throw NumericalError(os.str());
         }
       }
+      if (memoryless) continue;
       d.EvaluateOutputs(Tn, d.x);
-      for (std::size_t i = 0; i < s.vessels().size(); ++i) {
-        const Vessel& v = s.vessels()[i];
+      for (std::size_t i = 0; i < vs.size(); ++i) {
+        const Vessel& v = vs[i];
         for (std::size_t a = 0; a < v.actuators.size(); ++a) {
-          ActuatorIO io{Tn, d.x.data() + v.actuators[a].states.offset, d.actuator_memory[i][a].get(),
-                        d.cmd[i], d.kin[i]};
+          const ActuatorIO io{Tn, d.x.data() + v.actuators[a].states.offset, d.actuator_memory[i][a].get(),
+                              d.cmd[i], d.kin[i]};
           v.actuators[a].model->EndStep(io);
         }
         // Force models see the motion without the offsets they add themselves (as in Apply).

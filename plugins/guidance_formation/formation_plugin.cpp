@@ -1,6 +1,7 @@
 // GuidanceLaw `formation_station`: keeps the controlled ship on a station relative to a
 // guide ship from own-ship sensing only (a range_bearing sensor targeting the guide, own
 // heading, yaw rate and speed). Kernel: formation_station.hpp; decisions: README.md.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -120,6 +121,22 @@ std::unique_ptr<GuidanceLaw> Make(const ConfigNode& c, const BuildContext& ctx) 
   if (!found) c.Child("guide").Fail("no vessel named '" + guide + "'", "name the guide ship");
   if (guide == ctx.vessel) c.Child("guide").Fail("the guide must be another vessel than '" + ctx.vessel + "'", "");
   const std::string sensor = c.Optional<std::string>("sensor", "range_bearing");
+  // The four channels Channel() looks up must exist on the vessel: a configuration error at
+  // load (at 'sensor:' when given), not at the first sample.
+  if (ctx.sensor_channels) {
+    const auto& have = *ctx.sensor_channels;
+    for (const char* ch : {"R1", "BB1", "R2", "BB2"}) {
+      const std::string name = sensor + "." + ch;
+      if (std::find(have.begin(), have.end(), name) != have.end()) continue;
+      std::string known;
+      for (const auto& k : have) known += (known.empty() ? "" : ", ") + k;
+      const ConfigNode at = c.Has("sensor") ? c.Child("sensor") : c;
+      at.Fail("vessel '" + ctx.vessel + "' has no sensor channel '" + name + "'",
+              "give it a range_bearing sensor with id '" + sensor + "' targeting the guide '" + guide +
+                  "', or set 'sensor:' to its id (the vessel's channels: " + (known.empty() ? std::string("none") : known) +
+                  ")");
+    }
+  }
   // station: along/across offsets, or bearing/distance (not both)
   ConfigNode st = c.Child("station");
   const bool xy = st.Has("along_L") || st.Has("across_L");

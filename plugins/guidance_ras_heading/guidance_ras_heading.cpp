@@ -9,6 +9,7 @@
 //   evaluate: per_sample  the HDGRAS + autopilot part runs in Update() too and its rudder
 //                         command is held until the next sample (zero-order hold).
 // Kernels: hdgras.hpp. Decisions: README.md.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -252,6 +253,21 @@ std::unique_ptr<GuidanceLaw> MakeHdgrasAutopilot(const ConfigNode& c, const Buil
   p.id = c.Optional<std::string>("id", "hdgras_autopilot");
   p.where = c.Where();
   p.sensor = c.Optional<std::string>("sensor", "range_bearing");
+  // The six channels Read() looks up must exist on the vessel: a configuration error at load
+  // (at 'sensor:' when given), not at the first sample.
+  if (ctx.sensor_channels) {
+    const auto& have = *ctx.sensor_channels;
+    for (const char* ch : {"R1", "B1", "BB1", "R2", "B2", "BB2"}) {
+      const std::string name = p.sensor + "." + ch;
+      if (std::find(have.begin(), have.end(), name) != have.end()) continue;
+      std::string known;
+      for (const auto& k : have) known += (known.empty() ? "" : ", ") + k;
+      const ConfigNode at = c.Has("sensor") ? c.Child("sensor") : c;
+      at.Fail("vessel '" + ctx.vessel + "' has no sensor channel '" + name + "'",
+              "give the vessel a range_bearing sensor with id '" + p.sensor + "' or set 'sensor:' to its id (channels: " +
+                  (known.empty() ? std::string("none") : known) + ")");
+    }
+  }
   p.time_scale_s = ctx.time_scale_s;
   // side IS: 1 port side to (B on A's starboard side, the baseline), 0 starboard side to
   if (c.Has("side")) {

@@ -1,6 +1,11 @@
 // The helmsman CLI when a command fails: exit code 1, the file:line message, and nothing left
 // behind: no output directory it created, no temporary file, also after Ctrl-C.
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
 
 #include "support/test_support.hpp"
 
@@ -175,6 +180,132 @@ TEST(CliFailures, CheckValidatesOptimisationFiles) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_TRUE(Contains(r.err, bad + ":12:29: error: parameters[0].tunable: 'guidance[0].gains.approach.RSENZ' is not a "
                                     "tunable of ")) << r.err;
+}
+
+// --- hostile inputs at the CLI (issue 10): an error and its exit status within seconds,
+// never a crash or a hang (`timeout` turns a hang into exit 137). Unit tests of the same
+// classes: tests/unit/test_robustness.cpp.
+
+CommandResult RunWithDeadline(const std::string& args, const std::string& cwd, int seconds = 30) {
+  return RunCommand("timeout -s KILL " + std::to_string(seconds) + " " + kCli + " " + args, cwd);
+}
+
+// fea_approach.yaml copied into `dir` (its scenario path made absolute), with `edit` applied.
+std::string OptimisationCopy(const TempDir& dir, const std::function<void(std::string&)>& edit) {
+  std::string text = ReadFile(SourcePath("configs/optimize/fea_approach.yaml"));
+  const std::string rel = "scenario: ../uhrin1976/fea_approach.yaml";
+  const auto sc = text.find(rel);
+  EXPECT_NE(sc, std::string::npos);
+  if (sc != std::string::npos) text.replace(sc, rel.size(), "scenario: " + SourcePath("configs/uhrin1976/fea_approach.yaml"));
+  edit(text);
+  const std::string f = dir / "opt.yaml";
+  WriteFile(f, text);
+  return f;
+}
+
+TEST(CliRobustness, AliasCycleInOptimisationFile) {
+  TempDir cwd;
+  const std::string f = OptimisationCopy(cwd, [](std::string& t) { t += "extra: &o {x: *o}\n"; });
+  const std::string text = ReadFile(f);
+  const auto line = std::to_string(std::count(text.begin(), text.end(), '\n'));  // the last line
+  const std::string want = f + ":" + line + ":15: error: extra.x: alias '*o' is inside the node of its own anchor '&o' "
+                                            "(a cycle); an alias may only repeat a complete node written before it\n";
+  for (const std::string& cmd : {"check " + ShellQuote(f), "optimize " + ShellQuote(f) + " --out out"}) {
+    auto r = RunWithDeadline(cmd, cwd.str());
+    EXPECT_EQ(r.exit_code, 1) << cmd << r.err;
+    EXPECT_EQ(r.err, want) << cmd;
+  }
+  EXPECT_FALSE(fs::exists(cwd / "out"));
+}
+
+TEST(CliRobustness, HugeTunableIndexIsAConfigError) {
+  TempDir cwd;
+  const std::string f = OptimisationCopy(cwd, [](std::string& t) {
+    const std::string from = "guidance[0].gains.approach.RSENS\"";
+    t.replace(t.find(from), from.size(), "guidance[99999999999999999999].gains.approach.RSENS\"");
+  });
+  auto r = RunWithDeadline("check " + ShellQuote(f), cwd.str());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(Contains(r.err, f + ":12:29: error: parameters[0].tunable: 'guidance[99999999999999999999].gains.approach."
+                                  "RSENS' is not a tunable of ")) << r.err;
+  EXPECT_FALSE(Contains(r.err, "internal error")) << r.err;
+}
+
+TEST(CliRobustness, FifoAsScenario) {
+  TempDir cwd;
+  const std::string fifo = cwd / "fifo.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string want = fifo + ": error: is a FIFO (named pipe), not a regular file; give a YAML file\n";
+  for (const std::string& cmd : {"run " + ShellQuote(fifo) + " --out out", "check " + ShellQuote(fifo)}) {
+    auto r = RunWithDeadline(cmd, cwd.str());
+    EXPECT_EQ(r.exit_code, 1) << cmd << r.err;
+    EXPECT_EQ(r.err, want) << cmd;
+  }
+  EXPECT_FALSE(fs::exists(cwd / "out"));
+}
+
+TEST(CliRobustness, AbsurdStepCountAndLongName) {
+  TempDir cwd;
+  const std::string turn = SourcePath("configs/uhrin1976/reference_turn.yaml");
+  auto r = RunWithDeadline("run " + ShellQuote(turn) + " --set time.t_end_T=1e12 --out out", cwd.str());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err, turn + ": --set time.t_end_T: error: time.t_end_T: the run would take 2.5e+13 steps (t_end_T = 1e12 / "
+                          "dt_T = 0.04); at most 100000000 steps are allowed: use a larger step or a shorter run, or "
+                          "raise time.max_steps\n");
+  // a name too long for the default output directory out/<name>
+  r = RunWithDeadline("run " + ShellQuote(turn) + " --set scenario=" + std::string(256, 'n'), cwd.str());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err, turn + ": --set scenario: error: scenario: the scenario name has 256 bytes, longer than the file-name "
+                          "limit; the name is the default output directory out/<name>: at most 255 bytes\n");
+  EXPECT_FALSE(fs::exists(cwd / "out"));
+}
+
+TEST(CliRobustness, PluginDirectoryWithFifoAndTruncatedLibrary) {
+  TempDir cwd;
+  const std::string dir = cwd / "plugins";
+  fs::create_directories(dir);
+  const std::string fifo = dir + "/libhelmsman_plugin_fifo.so";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto r = RunWithDeadline("plugins --plugin-dir " + ShellQuote(dir), cwd.str());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "helmsman: warning: " + fifo + ": skipped: it is a FIFO (named pipe), not a regular file\n");
+  EXPECT_TRUE(Contains(r.out, "rudder_servo")) << r.out;
+  // a truncated copy of a real plugin: a plugin error naming the file, not SIGBUS
+  const std::string text = ReadFile(std::string(HELMSMAN_PLUGIN_DIR) + "/libhelmsman_plugin_rudder_servo.so");
+  const std::string cut = dir + "/libhelmsman_plugin_cut.so";
+  WriteFile(cut, text.substr(0, text.size() * 2 / 3));
+  r = RunWithDeadline("plugins --plugin-dir " + ShellQuote(dir), cwd.str());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(Contains(r.err, cut + ": cannot load library: its ")) << r.err;
+  EXPECT_TRUE(Contains(r.err, "the file is truncated; check that it was built for this Helmsman (rebuild or reinstall "
+                              "it)\n")) << r.err;
+}
+
+TEST(CliRobustness, UnexpectedArguments) {
+  TempDir cwd;
+  auto r = RunWithDeadline("plugins extra-arg", cwd.str());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(Contains(r.err, "helmsman: plugins takes no arguments: unexpected argument 'extra-arg'\n")) << r.err;
+  r = RunWithDeadline("interaction --dy '' --out out", cwd.str());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(Contains(r.err, "helmsman: --dy is empty; give one or more lateral separations in L, e.g. --dy 0.1,0.2\n"))
+      << r.err;
+  r = RunWithDeadline("interaction --dy 0.1, --out out", cwd.str());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(Contains(r.err, "helmsman: --dy '0.1,' has an empty entry; give numbers separated by single commas\n"))
+      << r.err;
+  r = RunWithDeadline("interaction --model interaction_slopes --param interaction_famic.speed_factor=reference_speed_squared"
+                      " --out out",
+                      cwd.str());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(Contains(r.err, "helmsman: --param interaction_famic.speed_factor=reference_speed_squared: model "
+                              "'interaction_famic' is not selected (selected: interaction_slopes); add --model "
+                              "interaction_famic or drop the --param\n"))
+      << r.err;
+  r = RunWithDeadline("interaction --param interaction_famic --out out", cwd.str());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(Contains(r.err, "helmsman: --param interaction_famic: expected TYPE.key=value")) << r.err;
+  EXPECT_FALSE(fs::exists(cwd / "out"));
 }
 
 }  // namespace

@@ -11,14 +11,14 @@ using namespace helmsman_test;
 
 namespace {
 
-// Every scenario file under configs/ (configs/optimize/ holds optimisation runs, which
+// Every scenario file under configs/ (configs/optimize/ and configs/sweeps/ hold optimisation and sweep files, which
 // name scenarios and are tested by the optimisation tests).
 std::vector<std::string> ConfigFiles() {
   std::vector<std::string> out;
   const fs::path root(SourcePath("configs"));
   if (!fs::is_directory(root)) return out;
   for (fs::recursive_directory_iterator it(root), end; it != end; ++it) {
-    if (fs::is_directory(it->path()) && it->path().filename() == "optimize") {
+    if (fs::is_directory(it->path()) && (it->path().filename() == "optimize" || it->path().filename() == "sweeps")) {
       it.disable_recursion_pending();
       continue;
     }

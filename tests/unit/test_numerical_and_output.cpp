@@ -86,7 +86,8 @@ TEST(AtomicOutput, CsvRecorderEndCommits) {
     csv.Row({0.5, 1.0 / 3.0});
     csv.End();
   }
-  EXPECT_EQ(ReadFile(p), "t_s,A.x_L\n0,5\n0.5,0.3333333333\n");  // 10 significant digits
+  // shortest round-trip (std::to_chars): 1/3 reads back as the same double
+  EXPECT_EQ(ReadFile(p), "t_s,A.x_L\n0,5\n0.5,0.3333333333333333\n");
   EXPECT_EQ(dir.Entries(), std::vector<std::string>{"timeseries.csv"});
 }
 

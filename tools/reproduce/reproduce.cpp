@@ -1,8 +1,20 @@
 #include "reproduce.hpp"
 
 #include <boost/filesystem.hpp>
+#include <pthread.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <iostream>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <thread>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -227,12 +239,8 @@ std::string Gains(const std::vector<double>& x) {
   return m;
 }
 
-// Cost of an optimisation file's objective at a given point.
-double CostAt(Context& c, const std::string& file, const std::vector<double>& x) {
-  auto L = optimize::LoadSpec((fs::path(c.source_dir()) / file).string(), c.host());
-  optimize::Objective obj(L.spec, c.host());
-  return obj.Evaluate(x);
-}
+// Cost of an optimisation file's objective at a given point (computed once per point).
+double CostAt(Context& c, const std::string& file, const std::vector<double>& x) { return c.CostAt(file, x); }
 
 void V02(Context& c, Row& r) {
   const OptRun& o = c.Optimize("configs/optimize/fea_approach.yaml");
@@ -391,8 +399,9 @@ void V37(Context& c, Row& r) {
                      std::to_string(b.result.evaluations) + " evaluations";
   r.tolerance = "-";
   r.status = "pass";
-  r.note = "Historical cost on the IBM 360/67: 2.5-3 h per 400 iterations (seed 810). Measured here on this machine "
-           "with all hardware threads; the benchmark is build/bin/bench_optimize.";
+  r.note = "Historical cost on the IBM 360/67: 2.5-3 h per 400 iterations (seed 810). Measured here on this machine, "
+           "inside the parallel reproduction (one thread per optimisation, beside the other targets); the benchmark "
+           "is build/bin/bench_optimize.";
 }
 
 void V38(Context& c, Row& r) {
@@ -818,106 +827,244 @@ const std::map<std::string, MeasureFn>& Table() {
 
 }  // namespace
 
+// ---------------------------------------------------------------------------------------
+// The context: runs, optimisations and costs, each computed once (also when two threads ask
+// for it at the same time: the second waits for the first).
+
+namespace {
+// The target being measured on this thread, and how many runs it has asked for so far:
+// runs() lists runs by (target, call), the order of a serial reproduction.
+thread_local int tl_target = std::numeric_limits<int>::max();
+thread_local int tl_call = 0;
+using Order = std::pair<int, int>;
+Order NextOrder() { return {tl_target, tl_call++}; }
+
+// A value computed once: the first caller computes, the others wait for it.
+template <class T>
+struct Once {
+  std::mutex m;
+  std::condition_variable cv;
+  bool done = false;
+  std::exception_ptr error;
+  std::unique_ptr<T> value;
+  Order order{std::numeric_limits<int>::max(), std::numeric_limits<int>::max()};  // under Context::mu_
+
+  template <class F>
+  T& Get(bool compute, F&& f) {
+    if (compute) {
+      try {
+        auto v = f();
+        std::lock_guard<std::mutex> lock(m);
+        value = std::move(v);
+        done = true;
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m);
+        error = std::current_exception();
+        done = true;
+      }
+      cv.notify_all();
+    }
+    std::unique_lock<std::mutex> lock(m);
+    cv.wait(lock, [&] { return done; });
+    if (error) std::rethrow_exception(error);
+    return *value;
+  }
+  bool Ready() {
+    std::lock_guard<std::mutex> lock(m);
+    return done && value;
+  }
+};
+
+std::string ExactKey(const std::vector<double>& x) {
+  std::string k;
+  char buf[40];
+  for (double v : x) {
+    std::snprintf(buf, sizeof buf, "%a,", v);
+    k += buf;
+  }
+  return k;
+}
+}  // namespace
+
+struct Context::RunSlot : Once<Run> {};
+struct Context::OptSlot : Once<OptRun> {};
+struct Context::CostSlot : Once<double> {};
+
 Context::Context(PluginHost& host, std::string source_dir, std::string out_dir)
     : host_(host), source_dir_(std::move(source_dir)), out_dir_(std::move(out_dir)) {}
 
+Context::~Context() = default;
+
+void Context::SetCurrentTarget(int index) {
+  tl_target = index;
+  tl_call = 0;
+}
+
+int Context::threads() const {
+  return threads_ > 0 ? threads_ : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 void Context::WriteRunDir(Run& r, const std::string& name) {
   if (out_dir_.empty()) return;
-  {
   Run* run = &r;
-    const std::string dir = (fs::path(out_dir_) / "runs" / (name.empty() ? run->scenario->name() : name)).string();
-    fs::create_directories(dir);
-    std::ostringstream csv;
-    csv << std::setprecision(10);
-    const auto& cols = run->rec.columns();
-    for (std::size_t i = 0; i < cols.size(); ++i) csv << (i ? "," : "") << cols[i];
-    csv << "\n";
-    for (const auto& row : run->rec.rows()) {
-      for (std::size_t i = 0; i < row.size(); ++i) csv << (i ? "," : "") << row[i];
-      csv << "\n";
+  const std::string dir = (fs::path(out_dir_) / "runs" / (name.empty() ? run->scenario->name() : name)).string();
+  fs::create_directories(dir);
+  // The numbers as CsvRecorder writes them (shortest round trip), without a stream.
+  std::string csv;
+  const auto& cols = run->rec.columns();
+  for (std::size_t i = 0; i < cols.size(); ++i) csv += (i ? "," : "") + cols[i];
+  csv += "\n";
+  char buf[40];
+  for (const auto& row : run->rec.rows()) {
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      char* p = buf;
+      if (i) *p++ = ',';
+      p = FormatShortest(p, row[i]);
+      csv.append(buf, p);
     }
-    WriteFileAtomic(dir + "/timeseries.csv", csv.str());
-    std::ostringstream js;
-    js << "{\"scenario\": \"" << JsonEscape(run->scenario->name()) << "\", \"reference_vessel\": \""
-       << JsonEscape(run->scenario->vessels()[0].name) << "\", \"vessels\": [";
-    for (std::size_t i = 0; i < run->scenario->vessels().size(); ++i) {
-      const auto& v = run->scenario->vessels()[i];
-      const auto& g = v.hull->geometry();
-      js << (i ? ", " : "") << "{\"name\": \"" << JsonEscape(v.name) << "\", \"length_L\": 1.0, \"beam_L\": "
-         << g.beam_ft / g.length_ft << ", \"length_ft\": " << g.length_ft << "}";
-    }
-    js << "]}\n";
-    WriteFileAtomic(dir + "/summary.json", js.str());
-    run->run_dir = dir;
+    csv += "\n";
   }
+  WriteFileAtomic(dir + "/timeseries.csv", csv);
+  std::ostringstream js;
+  js << "{\"scenario\": \"" << JsonEscape(run->scenario->name()) << "\", \"reference_vessel\": \""
+     << JsonEscape(run->scenario->vessels()[0].name) << "\", \"vessels\": [";
+  for (std::size_t i = 0; i < run->scenario->vessels().size(); ++i) {
+    const auto& v = run->scenario->vessels()[i];
+    const auto& g = v.hull->geometry();
+    js << (i ? ", " : "") << "{\"name\": \"" << JsonEscape(v.name) << "\", \"length_L\": 1.0, \"beam_L\": "
+       << g.beam_ft / g.length_ft << ", \"length_ft\": " << g.length_ft << "}";
+  }
+  js << "]}\n";
+  WriteFileAtomic(dir + "/summary.json", js.str());
+  run->run_dir = dir;
 }
 
 const Run& Context::RunScenario(const std::string& rel_file, const std::vector<std::string>& overrides,
                                 const std::string& name, bool figures) {
   std::string key = rel_file;
   for (const auto& o : overrides) key += " " + o;
-  auto it = cache_.find(key);
-  if (it != cache_.end()) {
-    if (figures && !it->second->figures) {
-      it->second->figures = true;
-      WriteRunDir(*it->second, name);
+  std::shared_ptr<RunSlot> slot;
+  bool compute = false;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto& e = cache_[key];
+    if (!e) {
+      e = std::make_shared<RunSlot>();
+      compute = true;
     }
-    return *it->second;
+    slot = e;
+    slot->order = std::min(slot->order, NextOrder());
   }
-  auto run = std::make_unique<Run>();
-  run->scenario = Scenario::Load((fs::path(source_dir_) / rel_file).string(), host_, overrides);
-  auto data = run->scenario->AllocateData();
-  run->result = Simulate(*run->scenario, *data, &run->rec);
-  run->figures = figures;
-  if (figures) WriteRunDir(*run, name);
-  order_.push_back(key);
-  return *(cache_[key] = std::move(run));
+  Run& run = slot->Get(compute, [&] {
+    auto r = std::make_unique<Run>();
+    r->scenario = Scenario::Load((fs::path(source_dir_) / rel_file).string(), host_, overrides);
+    auto data = r->scenario->AllocateData();
+    r->result = Simulate(*r->scenario, *data, &r->rec);
+    return r;
+  });
+  if (figures) {
+    bool write = false;
+    {
+      std::lock_guard<std::mutex> lock(slot->m);
+      write = !run.figures;
+      run.figures = true;
+    }
+    if (write) {
+      WriteRunDir(run, name);
+      if (on_figure_run && !run.run_dir.empty()) on_figure_run(run);
+    }
+  }
+  return run;
 }
 
+double Context::CostAt(const std::string& rel_file, const std::vector<double>& x) {
+  const std::string key = rel_file + "|" + ExactKey(x);
+  std::shared_ptr<CostSlot> slot;
+  bool compute = false;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto& e = cost_cache_[key];
+    if (!e) {
+      e = std::make_shared<CostSlot>();
+      compute = true;
+    }
+    slot = e;
+  }
+  return slot->Get(compute, [&] {
+    auto L = optimize::LoadSpec((fs::path(source_dir_) / rel_file).string(), host_);
+    optimize::Objective obj(L.spec, host_);
+    obj.set_threads(1);
+    return std::make_unique<double>(obj.Evaluate(x));
+  });
+}
 
 const OptRun& Context::Optimize(const std::string& rel_file, const std::string& optimizer_yaml, long max_evaluations) {
   const std::string key = rel_file + "|" + optimizer_yaml + "|" + std::to_string(max_evaluations);
-  auto it = opt_cache_.find(key);
-  if (it != opt_cache_.end()) return *it->second;
-  auto run = std::make_unique<OptRun>();
-  auto L = optimize::LoadSpec((fs::path(source_dir_) / rel_file).string(), host_);
-  if (max_evaluations > 0) L.spec.budget.max_evaluations = max_evaluations;
-  std::unique_ptr<Optimizer> other;
-  if (!optimizer_yaml.empty()) {
-    ConfigNode n = ConfigNode::LoadString(optimizer_yaml, "reproduce optimizer");
-    const std::string type = n.Require<std::string>("type");
-    other = host_.registry().Get<Optimizer>(type, n.Child("type"))(n, BuildContext{});
-    n.CheckAllKeysUsed();
+  std::shared_ptr<OptSlot> slot;
+  bool compute = false;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto& e = opt_cache_[key];
+    if (!e) {
+      e = std::make_shared<OptSlot>();
+      compute = true;
+    }
+    slot = e;
+    slot->order = std::min(slot->order, NextOrder());
   }
-  const Optimizer& opt = other ? *other : *L.optimizer;
-  optimize::Objective obj(L.spec, host_);
-  obj.set_threads(0);
-  OptimProblem p = obj.Problem();
-  auto* hist = &run->best_history;
-  p.progress = [hist](const OptimProgress& pr) {
-    if (hist->empty() || pr.best_f < hist->back().second) hist->emplace_back(pr.evaluations, pr.best_f);
-  };
-  run->cost_at_start = obj.Evaluate(p.start);
-  const auto t0 = std::chrono::steady_clock::now();
-  run->result = opt.Minimize(p);
-  run->wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run->best_history.emplace_back(run->result.evaluations, run->result.f);  // the curve runs to the end
-  run->file = rel_file;
-  run->optimizer = opt.Describe();
-  opt_order_.push_back(key);
-  return *(opt_cache_[key] = std::move(run));
+  return slot->Get(compute, [&] {
+    auto run = std::make_unique<OptRun>();
+    auto L = optimize::LoadSpec((fs::path(source_dir_) / rel_file).string(), host_);
+    if (max_evaluations > 0) L.spec.budget.max_evaluations = max_evaluations;
+    std::unique_ptr<Optimizer> other;
+    if (!optimizer_yaml.empty()) {
+      ConfigNode n = ConfigNode::LoadString(optimizer_yaml, "reproduce optimizer");
+      const std::string type = n.Require<std::string>("type");
+      other = host_.registry().Get<Optimizer>(type, n.Child("type"))(n, BuildContext{});
+      n.CheckAllKeysUsed();
+    }
+    const Optimizer& opt = other ? *other : *L.optimizer;
+    optimize::Objective obj(L.spec, host_);
+    // The candidates are evaluated one after another (the results do not depend on the
+    // thread count); in a parallel reproduction the other targets use the other threads.
+    obj.set_threads(threads() > 1 ? 1 : 0);
+    OptimProblem p = obj.Problem();
+    auto* hist = &run->best_history;
+    p.progress = [hist](const OptimProgress& pr) {
+      if (hist->empty() || pr.best_f < hist->back().second) hist->emplace_back(pr.evaluations, pr.best_f);
+    };
+    run->cost_at_start = CostAt(rel_file, p.start);
+    const auto t0 = std::chrono::steady_clock::now();
+    run->result = opt.Minimize(p);
+    run->wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    run->best_history.emplace_back(run->result.evaluations, run->result.f);  // the curve runs to the end
+    run->file = rel_file;
+    run->optimizer = opt.Describe();
+    return run;
+  });
 }
 
-const std::vector<const OptRun*> Context::optimizations() const {
-  std::vector<const OptRun*> out;
-  for (const auto& k : opt_order_) out.push_back(opt_cache_.at(k).get());
+namespace {
+template <class Slot, class T>
+std::vector<const T*> InOrder(const std::map<std::string, std::shared_ptr<Slot>>& m) {
+  std::vector<std::pair<Order, const T*>> v;
+  for (const auto& kv : m)
+    if (kv.second->Ready()) v.emplace_back(kv.second->order, kv.second->value.get());
+  std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<const T*> out;
+  for (const auto& e : v) out.push_back(e.second);
   return out;
+}
+}  // namespace
+
+const std::vector<const OptRun*> Context::optimizations() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return InOrder<OptSlot, OptRun>(opt_cache_);
 }
 
 const std::vector<const Run*> Context::runs() const {
-  std::vector<const Run*> out;
-  for (const auto& k : order_) out.push_back(cache_.at(k).get());
-  return out;
+  std::lock_guard<std::mutex> lock(mu_);
+  return InOrder<RunSlot, Run>(cache_);
 }
 
 std::vector<Row> LoadTargets(const std::string& path) {
@@ -944,32 +1091,119 @@ bool Measure(Context& c, Row& row) {
   return true;
 }
 
+namespace {
+// The optimisations of CompareOptimizers: (problem, file) x (algorithm, optimizer YAML).
+const std::vector<std::pair<std::string, std::string>>& ComparedProblems() {
+  static const std::vector<std::pair<std::string, std::string>> p{
+      {"FEA", "configs/optimize/fea_approach.yaml"}, {"FEB", "configs/optimize/feb_turn.yaml"}};
+  return p;
+}
+const std::vector<std::pair<std::string, std::string>>& ComparedAlgorithms() {
+  static const std::vector<std::pair<std::string, std::string>> a{
+      {"box_complex (BOXPLX)", ""},
+      {"nlopt:LN_SBPLX", "type: nlopt:LN_SBPLX\n"},
+      {"nlopt:LN_COBYLA", "type: nlopt:LN_COBYLA\n"},
+      {"nlopt:LN_BOBYQA", "type: nlopt:LN_BOBYQA\n"},
+      {"nlopt:GN_CRS2_LM", "type: nlopt:GN_CRS2_LM\n"}};
+  return a;
+}
+constexpr long kComparisonBudget = 400;
+
+// Runs `tasks` on `threads` threads (the calling thread is one of them), each task once, in
+// the order given as threads become free. The first exception stops the remaining tasks
+// and is rethrown.
+void RunTasks(const std::vector<std::function<void()>>& tasks, int threads) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr first;
+  std::mutex em;
+  auto work = [&] {
+    for (;;) {
+      if (stop) return;
+      const std::size_t i = next++;
+      if (i >= tasks.size()) return;
+      try {
+        tasks[i]();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(em);
+        if (!first) first = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min<int>(threads, static_cast<int>(tasks.size())); ++t) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  if (first) std::rethrow_exception(first);
+}
+
+// Targets that take the longest go first (a better balance of the threads at the end), then
+// those with figures (so that plotting starts early); the rest in file order.
+int TaskRank(const std::string& id) {
+  static const std::vector<std::string> order{"V32", "V33", "V02", "V04", "V38", "V06", "V08", "V09", "V14",
+                                              "V17", "V20", "V21", "V28", "V42"};
+  const auto it = std::find(order.begin(), order.end(), id);
+  return it == order.end() ? static_cast<int>(order.size()) : static_cast<int>(it - order.begin());
+}
+}  // namespace
+
 std::vector<Row> ReproduceAll(Context& c, const std::function<void(const std::string&)>& progress) {
   auto rows = LoadTargets((fs::path(c.source_dir()) / "configs/uhrin1976/validation-targets.csv").string());
-  // V47 summarises the runs of the others: measure it last.
+  // V47 and V43 summarise the runs of the others: measure them last.
   std::stable_partition(rows.begin(), rows.end(), [](const Row& r) { return r.id != "V47" && r.id != "V43"; });
-  for (auto& r : rows) {
-    if (progress) progress(r.id);
+  const bool timing = std::getenv("HELMSMAN_REPRODUCE_TIMES") != nullptr;  // per-target wall times on stderr
+  std::mutex progress_mu;
+  auto measure = [&](std::size_t i) {
+    Context::SetCurrentTarget(static_cast<int>(i));
+    Row& r = rows[i];
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progress_mu);
+      progress(r.id);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
     if (!Measure(c, r)) {
       r.status = "not_yet";
       r.measured_value = "";
       r.tolerance = "";
       r.note = "not measured yet: belongs to later work (see the project issues)";
     }
+    if (timing) {
+      std::lock_guard<std::mutex> lock(progress_mu);
+      std::fprintf(stderr, "reproduce: %s %.3f s\n", r.id.c_str(),
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  };
+  // Every target but the two summaries, and the optimisations CompareOptimizers will ask
+  // for, in parallel: none depends on another except through the caches of the context.
+  std::vector<std::size_t> first;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].id != "V47" && rows[i].id != "V43") first.push_back(i);
+  std::stable_sort(first.begin(), first.end(),
+                   [&](std::size_t a, std::size_t b) { return TaskRank(rows[a].id) < TaskRank(rows[b].id); });
+  std::vector<std::function<void()>> tasks;
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    tasks.emplace_back([&, i = first[k]] { measure(i); });
+    if (k == 4) {  // after the longest targets: the comparison's optimisations
+      for (const auto& pr : ComparedProblems())
+        for (const auto& al : ComparedAlgorithms())
+          tasks.emplace_back([&c, file = pr.second, yaml = al.second] {
+            Context::SetCurrentTarget(std::numeric_limits<int>::max());
+            c.Optimize(file, yaml, kComparisonBudget);
+          });
+    }
   }
+  RunTasks(tasks, c.threads());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].id == "V47" || rows[i].id == "V43") measure(i);
+  Context::SetCurrentTarget(std::numeric_limits<int>::max());
   std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.id < b.id; });
   return rows;
 }
 
 std::string CompareOptimizers(Context& c, long budget) {
-  const std::vector<std::pair<std::string, std::string>> problems{
-      {"FEA", "configs/optimize/fea_approach.yaml"}, {"FEB", "configs/optimize/feb_turn.yaml"}};
-  const std::vector<std::pair<std::string, std::string>> algos{
-      {"box_complex (BOXPLX)", ""},
-      {"nlopt:LN_SBPLX", "type: nlopt:LN_SBPLX\n"},
-      {"nlopt:LN_COBYLA", "type: nlopt:LN_COBYLA\n"},
-      {"nlopt:LN_BOBYQA", "type: nlopt:LN_BOBYQA\n"},
-      {"nlopt:GN_CRS2_LM", "type: nlopt:GN_CRS2_LM\n"}};
+  const auto& problems = ComparedProblems();
+  const auto& algos = ComparedAlgorithms();
   std::ostringstream tab, csv, hist;
   csv << "problem,algorithm,evaluations,best_cost,cost_at_start,wall_s,code,reason\n";
   hist << "problem,algorithm,evaluations,best_cost\n";
@@ -994,6 +1228,155 @@ std::string CompareOptimizers(Context& c, long budget) {
     WriteFileAtomic((fs::path(c.out_dir()) / "optimizer_history.csv").string(), hist.str());
   }
   return tab.str();
+}
+
+// ---------------------------------------------------------------------------------------
+// Figures: plotted while the rest is computed, by long-lived Python processes
+// (tools/reproduce/plot_runs.py: matplotlib imported once per process, not once per run).
+
+namespace {
+
+class FigurePlotter {
+ public:
+  FigurePlotter(std::string script, std::string status_dir, int jobs)
+      : script_(std::move(script)), status_dir_(std::move(status_dir)), jobs_(std::max(1, jobs)) {}
+  ~FigurePlotter() { Finish(); }
+
+  // One request ("run DIR" or "optim DIR"); thread-safe.
+  void Submit(const std::string& request) {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (finished_) return;
+    if (jobs_open_.empty()) Start();
+    Job& j = jobs_open_[next_++ % jobs_open_.size()];
+    if (j.in) Write(j, request + "\n");
+  }
+
+  // Closes the requests, waits for the processes and returns each target's outcome.
+  std::map<std::string, bool> Finish() {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (finished_) return status_;
+    finished_ = true;
+    for (Job& j : jobs_open_) {
+      if (j.in) pclose(j.in);
+      j.in = nullptr;
+      std::ifstream f(j.status);
+      std::string line;
+      while (std::getline(f, line)) {
+        if (line.rfind("ok ", 0) == 0) status_[line.substr(3)] = true;
+        else if (line.rfind("failed ", 0) == 0) status_[line.substr(7)] = false;
+      }
+      boost::system::error_code ec;
+      fs::remove(j.status, ec);
+    }
+    return status_;
+  }
+
+ private:
+  struct Job {
+    std::FILE* in = nullptr;
+    std::string status;
+  };
+  static std::string Quote(const std::string& s) {
+    std::string q = "'";
+    for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+    return q + "'";
+  }
+  void Start() {
+    for (int k = 0; k < jobs_; ++k) {
+      Job j;
+      j.status = (fs::path(status_dir_) / (".plot_job" + std::to_string(k) + ".status")).string();
+      const std::string cmd = "/usr/bin/python3 " + Quote(script_) + " > " + Quote(j.status) + " 2>&1";
+      j.in = popen(cmd.c_str(), "w");
+      jobs_open_.push_back(j);
+    }
+  }
+  // A write to a process that has died must not kill us with SIGPIPE: the signal is blocked
+  // in this thread for the write, and a pending one is consumed.
+  static void Write(Job& j, const std::string& text) {
+    sigset_t pipe_set, old;
+    sigemptyset(&pipe_set);
+    sigaddset(&pipe_set, SIGPIPE);
+    pthread_sigmask(SIG_BLOCK, &pipe_set, &old);
+    const int fd = fileno(j.in);
+    std::size_t done = 0;
+    bool broken = false;
+    while (done < text.size()) {
+      const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        broken = true;
+        break;
+      }
+      done += static_cast<std::size_t>(n);
+    }
+    if (broken) {
+      const timespec zero{0, 0};
+      sigtimedwait(&pipe_set, nullptr, &zero);
+    }
+    pthread_sigmask(SIG_SETMASK, &old, nullptr);
+  }
+
+  std::string script_, status_dir_;
+  int jobs_;
+  std::mutex mu_;
+  std::vector<Job> jobs_open_;
+  std::size_t next_ = 0;
+  bool finished_ = false;
+  std::map<std::string, bool> status_;
+};
+
+}  // namespace
+
+std::vector<Row> WriteReport(Context& c, bool plots, const std::function<void(const std::string&)>& progress) {
+  const std::string& out = c.out_dir();
+  const std::string& source = c.source_dir();
+  const std::string script = (fs::path(source) / "tools" / "reproduce" / "plot_runs.py").string();
+  std::unique_ptr<FigurePlotter> plotter;
+  if (plots && !out.empty() && fs::exists(script) && fs::exists("/usr/bin/python3")) {
+    plotter = std::make_unique<FigurePlotter>(script, out, c.threads());
+    c.on_figure_run = [&plotter](const Run& r) { plotter->Submit("run " + r.run_dir); };
+  }
+  struct Reset {
+    Context& c;
+    ~Reset() { c.on_figure_run = nullptr; }
+  } reset{c};
+  auto rows = ReproduceAll(c, progress);
+  const std::string comparison = CompareOptimizers(c);
+  WriteFileAtomic((fs::path(out) / "reproduction.csv").string(), ToCsv(rows));
+  std::vector<std::string> figures;
+  if (plots) {
+    std::map<std::string, bool> ok;
+    if (plotter) {
+      plotter->Submit("optim " + out);
+      ok = plotter->Finish();
+    } else {  // no plot_runs.py (an installed copy without it): one tools/plot per run
+      const std::string plot = (fs::path(source) / "tools" / "plot").string();
+      for (const Run* r : c.runs()) {
+        if (r->run_dir.empty() || !r->figures) continue;
+        const std::string cmd = "'" + plot + "' '" + r->run_dir + "' > '" + r->run_dir + "/plot.log' 2>&1";
+        ok[r->run_dir] = std::system(cmd.c_str()) == 0;
+      }
+      const std::string cmd = "/usr/bin/python3 '" + (fs::path(source) / "tools/plot_lib/optim_compare.py").string() +
+                              "' '" + out + "' > '" + out + "/optim_plot.log' 2>&1";
+      ok[out] = std::system(cmd.c_str()) == 0;
+    }
+    for (const Run* r : c.runs()) {
+      if (r->run_dir.empty() || !r->figures) continue;
+      if (!ok[r->run_dir]) {
+        std::cerr << "helmsman reproduce: warning: plotting " << r->run_dir
+                  << " failed; the report has no figures for it\n";
+        continue;
+      }
+      for (const char* f : {"geographic.png", "relative_track.png", "separation.png", "yaw.png", "rudder.png", "speed.png"}) {
+        fs::path p = fs::path(r->run_dir) / f;
+        if (fs::exists(p)) figures.push_back(fs::relative(p, out).string());
+      }
+    }
+    if (ok[out]) figures.insert(figures.begin(), "optimizer_comparison.png");
+    else std::cerr << "helmsman reproduce: warning: the optimiser comparison plot failed (" << out << "/optim_plot.log)\n";
+  }
+  WriteFileAtomic((fs::path(out) / "reproduction.md").string(), ToMarkdown(rows, figures) + comparison);
+  return rows;
 }
 
 std::string ToCsv(const std::vector<Row>& rows) {

@@ -8,6 +8,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <set>
@@ -18,9 +20,42 @@
 
 namespace helmsman {
 
+// Limits on file-driven input (README "Input rules"); each is a ConfigError at the file
+// (and line) where it is exceeded, so hostile or broken files end in a message, never in a
+// crash or a hang.
+struct InputLimits {
+  // 1 MB is 150 times the largest file of the tree and parses in well under a second.
+  static constexpr std::uintmax_t kYamlBytes = 1u << 20;    // a YAML file: 1 MB
+  static constexpr std::uintmax_t kXmlBytes = 1u << 20;     // a URDF file: 1 MB
+  static constexpr int kNestingDepth = 64;                  // nested YAML maps/lists, XML elements
+  static constexpr std::size_t kYamlNodes = 1000000;        // nodes of a document, aliases expanded
+  static constexpr std::size_t kNameBytes = 255;            // one file or directory name
+  static constexpr std::size_t kPathBytes = 4095;           // a whole path
+  static constexpr std::size_t kListedErrors = 20;          // errors listed at once, then "N more"
+};
+
+// "" if `path` is short enough to name a file here, else what is wrong with it, e.g.
+// "the path has a name of 300 bytes; at most 255 bytes per name and 4095 in all".
+std::string PathLengthProblem(const std::string& path);
+
+// Reads a whole input file. It must be a regular file: a directory, FIFO, socket or device
+// is refused before it is opened (nothing blocks), and so is a file of more than max_bytes.
+// `kind` names it in messages ("YAML file"); `missing_hint` is the advice when it cannot be
+// opened. Errors are ConfigError "path: error: what; allowed".
+std::string ReadInputFile(const std::string& path, const std::string& kind, std::uintmax_t max_bytes,
+                          const std::string& missing_hint);
+
+// Checks YAML text before it is turned into a tree: UTF-8 only, one document, at most
+// InputLimits::kNestingDepth levels, no alias inside the node it refers to (a cycle), at most
+// InputLimits::kYamlNodes nodes with every alias expanded. Throws ConfigError
+// "name:line:col: error: key.path: what; allowed"; syntax errors are left to the parser.
+void CheckYamlText(const std::string& text, const std::string& name);
+
 class ConfigNode {
  public:
-  // Parses a YAML file; a syntax error becomes a ConfigError with file:line:col.
+  // Parses a YAML file; a syntax error becomes a ConfigError with file:line:col. The file
+  // and every override pass CheckYamlText, so the tree is finite and not deeper than the
+  // limit: the recursive walks below (CheckAllKeysUsed, MarkAllUsed) always end.
   static ConfigNode LoadFile(const std::string& path,
                              const std::vector<std::string>& overrides = {});
   // Parses YAML text; `name` stands in for the file name in messages.
@@ -99,7 +134,8 @@ class ConfigNode {
   std::string ChildPath(const std::string& key) const;
   std::string OverrideAt(const std::string& path) const;  // "file: --set KEY" or 
   void MarkUsed(const std::string& key) const;
-  void CollectUnused(std::vector<std::string>& errors) const;
+  // Appends up to InputLimits::kListedErrors messages to `errors` and counts all in `count`.
+  void CollectUnused(std::vector<std::string>& errors, std::size_t& count) const;
   [[noreturn]] void FailNotScalar(const std::string& type, const std::string& hint) const;
   std::string UnknownKeyMessage(const std::string& key, const YAML::Node& key_node) const;
 

@@ -1,7 +1,9 @@
 // Output files, written atomically: to "<file>.tmp.<pid>" then renamed, so an
 // interrupted run never leaves a half-written file under the final name.
 #pragma once
+#include <cstdio>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,11 @@ class OutputDir {
 void InstallInterruptCleanup();
 
 // CSV recorder: header row, then one row per Row(); renamed into place by End().
+// Numbers are written in the shortest form that reads back to the same double
+// (std::to_chars). Row() only copies the values into a block; a second thread formats the
+// blocks in order and writes them to the file in large pieces, so a run that records every
+// step spends little of its own time on the CSV. A write error is reported by the next
+// Row() or by End().
 class CsvRecorder : public Recorder {
  public:
   explicit CsvRecorder(std::string path);
@@ -48,11 +55,18 @@ class CsvRecorder : public Recorder {
   void Abort() override;
 
  private:
+  struct Writer;  // the formatting thread (output.cpp)
+  void Stop(bool discard);
   std::string path_, tmp_;
-  std::ofstream out_;
-  bool open_ = false;
+  std::unique_ptr<Writer> writer_;
+  std::vector<double> block_;  // rows not yet handed to the writer
+  std::size_t width_ = 0;
   int slot_ = -1;  // InstallInterruptCleanup's record of tmp_
 };
+
+// Writes `v` in the shortest round-trip form (as CsvRecorder writes it) at `out`; returns
+// the end. `out` must have room for 32 characters.
+char* FormatShortest(char* out, double v);
 
 // In-memory recorder (tests, optimisation objectives).
 class MemoryRecorder : public Recorder {

@@ -14,6 +14,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <typeindex>
 #include <vector>
@@ -52,6 +53,10 @@ struct BuildContext {
   const ConfigNode* hull_data = nullptr;  // the vessel's hull file (component data sections)
   double dt_T = 0;              // the integration step (scenario T); models whose inputs
                                 // change between evaluation times check themselves against it
+  // Guidance laws: the vessel's sensor channels ("<sensor id>.<channel>", as GuidanceContext::
+  // channels at run time), so that a law can reject a channel nobody provides at load.
+  // Unset (not known) for other components and for contexts built by hand.
+  std::optional<std::vector<std::string>> sensor_channels;
 };
 
 template <class T>
@@ -140,7 +145,10 @@ class PluginHost {
 
   // Loads one library (any file name); PluginError on a missing/bad manifest or duplicates.
   void LoadLibrary(const std::string& path);
-  // Loads every libhelmsman_plugin_*.so in a directory (sorted by name).
+  // Loads every libhelmsman_plugin_*.so in a directory (sorted by name). An entry that is
+  // not a regular file (or a link to one) -- a FIFO, a directory, a socket, a device -- is
+  // skipped and recorded in warnings(); a regular file that is not a complete ELF shared
+  // object (e.g. a truncated copy) is a PluginError before it is mapped.
   void LoadDirectory(const std::string& dir);
   // The plugin directory next to the running executable (<exe>/../lib/helmsman/plugins).
   static std::string DefaultPluginDir();
@@ -155,12 +163,15 @@ class PluginHost {
     std::string path, name, version;
   };
   const std::vector<LibraryInfo>& libraries() const { return infos_; }
+  // What the loader skipped, one line each ("path: skipped: why"); the tools print them.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   Registry registry_;
   std::vector<LibraryInfo> infos_;
+  std::vector<std::string> warnings_;
 };
 
 // A plugin's data file: the path given under `key` in its parameters (relative to the

@@ -172,7 +172,7 @@ class ScenarioData {
   std::vector<std::vector<std::unique_ptr<RunMemory>>> force_memory;     // [vessel][force]
   std::vector<std::unique_ptr<RunMemory>> guidance_memory;
   std::vector<std::unique_ptr<RunMemory>> monitor_memory;
-  std::vector<Kinematics> kin_before_forces;   // per vessel: the motion force models see
+  std::vector<Kinematics> kin_before_forces;   // per vessel with force models: the motion they see
 
   // Evaluates every component at (T, x) and writes dx/dT. Fills signals/kin/cmd.
   void Derivatives(double T, const std::vector<double>& x, std::vector<double>& dxdT);
@@ -189,10 +189,25 @@ class ScenarioData {
   // Every sensor of every vessel measures the current kinematics into `measurements`.
   void Measure();
   void Measure(const WorldView& w);
+  // The world view of this run, built once with the data and refreshed in place (T and
+  // every vessel's current kinematics; no allocation). World() returns a fresh copy.
+  const WorldView& RefreshWorld(double T);
+  // The hull and actuator derivatives from the outputs of the last EvaluateOutputs(T, x):
+  // Derivatives(T, x, dxdT) is EvaluateOutputs(T, x) followed by this.
+  void DerivativesFromOutputs(double T, const std::vector<double>& x, std::vector<double>& dxdT);
 
  private:
   void ActuatorOutputs(double T, const std::vector<double>& x);
   const Scenario& scenario_;
+  WorldView world_;  // RefreshWorld(); points into cmd and signals (sized once, never resized)
+  // The evaluation's flat list of calls and the places they read and write, built once by
+  // the constructor (scenario.cpp): the hot loop walks it instead of the Scenario's slots.
+  struct Plan;
+  struct PlanDeleter {
+    void operator()(Plan* p) const { Destroy(p); }
+    static void Destroy(void* p);
+  };
+  std::unique_ptr<Plan, PlanDeleter> plan_;
 };
 
 }  // namespace helmsman

@@ -41,7 +41,8 @@ struct RunResult {
 };
 
 // Runs the scenario from its initial state. `recorder` may be null. Throws
-// NumericalError with the time and state on NaN/Inf/blow-up.
+// NumericalError with the time and state on NaN/Inf/blow-up. `progress`, if given, is
+// called with T_k before the step from T_k every max(1, steps/1000) steps (for display).
 RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* recorder,
                    const std::function<void(double T)>& progress = {});
 

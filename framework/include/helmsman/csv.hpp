@@ -1,4 +1,4 @@
-// The one CSV reader of Helmsman's data files (SLOPES and FAMIC tables, fit inputs, the
+// The one CSV reader of Helmsman's data files (interaction tables, fit inputs, the
 // validation targets). Header-only apart from the error classes, whose destructors live in
 // libhelmsman (errors.hpp explains why), so a user links helmsman_core.
 //

@@ -313,7 +313,7 @@ class Event {
 };
 
 // ---------------------------------------------------------------------------------------
-// Monitor: a per-step check of the world (e.g. a collision warning) that records events
+// Monitor: a per-step check of the world (e.g. a proximity warning) that records events
 // in summary.json; it changes nothing.
 struct MonitorEvent {
   double T;

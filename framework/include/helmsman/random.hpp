@@ -3,7 +3,7 @@
 // library's distributions differ between implementations; these do not).
 //
 //   Lcg65539      x_{k+1} = 65539 x_k mod 2^31, U = x * 0.4656613e-9: the IBM System/360
-//                 Scientific Subroutine Package generator of 1968 (known as RANDU), as the
+//                 Scientific Subroutine Package generator of 1968, as the
 //                 1970s programs Helmsman reproduces listed it. Poor by modern standards
 //                 (its triples lie on 15 planes); selectable where a faithful stream matters.
 //   std::mt19937  the modern default, with StdNormal() below.

@@ -273,16 +273,21 @@ bool SameCommands(const Commands& a, const Commands& b) {
 }  // namespace
 
 // The step loop. Every evaluation of the outputs (EvaluateOutputs) is a pure function of
-// (T, x, the held commands, the run memories, the held per-step interaction forces), so the
-// loop keeps a flag `valid`: the outputs in `d` are what EvaluateOutputs(d.T, d.x) would
-// give now. An evaluation is skipped when nothing reads it (no guidance sample, record,
-// monitor, per-step model or force model at this step) or when `valid` says it would
-// reproduce the outputs `d` already holds; the integrator's first stage at (T_k, x_k) reuses
-// them too. Models can only carry state from one call to the next in their RunMemory
-// (their methods are const), so the outputs after EndStep() are still valid when no
-// actuator and no force model has run memory, and after a guidance sample when the law has
-// no continuous part and the held commands did not change. The numbers are bitwise those
-// of evaluating everything every time.
+// (T, x, the held commands, the run memories, the held per-step interaction forces): models
+// are immutable and carry state from one call to the next only in their RunMemory
+// (model.hpp). So the loop keeps a flag `valid`: the outputs in `d` are what
+// EvaluateOutputs(d.T, d.x) would give now.
+//  * The evaluation at T_k is skipped when nothing reads it at this step (no record, no
+//    guidance sample, no monitor, no per-step interaction, no force model with run memory),
+//    and when `valid` says it would reproduce the outputs `d` holds; the integrator's first
+//    stage at (T_k, x_k) reuses valid outputs too.
+//  * After a guidance sample the outputs stay valid if the held commands are bitwise
+//    unchanged and no sampled law has a continuous part (which reads the memory the sample
+//    changed); else they are re-evaluated only if the record or BeginStep() reads them.
+//  * BeginStep() and EndStep(), and the evaluation at T_k+1 that EndStep() needs, run only if
+//    some actuator or force model has run memory (without it they could change nothing).
+// The numbers are bitwise those of evaluating everything every time (every configs/
+// scenario compared in full, and the golden regression).
 RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
                    const std::function<void(double T)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();

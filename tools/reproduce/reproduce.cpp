@@ -1138,11 +1138,12 @@ void RunTasks(const std::vector<std::function<void()>>& tasks, int threads) {
   if (first) std::rethrow_exception(first);
 }
 
-// Targets that take the longest go first (a better balance of the threads at the end), then
-// those with figures (so that plotting starts early); the rest in file order.
+// The targets with figures go first (they are quick, and their plots, the longest part of a
+// report, can then start), then those that take the longest (a better balance of the threads
+// at the end); the rest in file order.
 int TaskRank(const std::string& id) {
-  static const std::vector<std::string> order{"V32", "V33", "V02", "V04", "V38", "V06", "V08", "V09", "V14",
-                                              "V17", "V20", "V21", "V28", "V42"};
+  static const std::vector<std::string> order{"V06", "V08", "V09", "V14", "V17", "V20", "V21", "V28", "V42",
+                                              "V32", "V33", "V02", "V04", "V38"};
   const auto it = std::find(order.begin(), order.end(), id);
   return it == order.end() ? static_cast<int>(order.size()) : static_cast<int>(it - order.begin());
 }
@@ -1184,7 +1185,7 @@ std::vector<Row> ReproduceAll(Context& c, const std::function<void(const std::st
   std::vector<std::function<void()>> tasks;
   for (std::size_t k = 0; k < first.size(); ++k) {
     tasks.emplace_back([&, i = first[k]] { measure(i); });
-    if (k == 4) {  // after the longest targets: the comparison's optimisations
+    if (k == 13) {  // after the figures and the longest targets: the comparison's optimisations
       for (const auto& pr : ComparedProblems())
         for (const auto& al : ComparedAlgorithms())
           tasks.emplace_back([&c, file = pr.second, yaml = al.second] {
@@ -1242,11 +1243,16 @@ class FigurePlotter {
       : script_(std::move(script)), status_dir_(std::move(status_dir)), jobs_(std::max(1, jobs)) {}
   ~FigurePlotter() { Finish(); }
 
+  // Starts the processes (they import matplotlib while the first runs are computed).
+  void Start() {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (jobs_open_.empty() && !finished_) StartLocked();
+  }
   // One request ("run DIR" or "optim DIR"); thread-safe.
   void Submit(const std::string& request) {
     std::lock_guard<std::mutex> lock(mu_);
     if (finished_) return;
-    if (jobs_open_.empty()) Start();
+    if (jobs_open_.empty()) StartLocked();
     Job& j = jobs_open_[next_++ % jobs_open_.size()];
     if (j.in) Write(j, request + "\n");
   }
@@ -1281,7 +1287,7 @@ class FigurePlotter {
     for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
     return q + "'";
   }
-  void Start() {
+  void StartLocked() {
     for (int k = 0; k < jobs_; ++k) {
       Job j;
       j.status = (fs::path(status_dir_) / (".plot_job" + std::to_string(k) + ".status")).string();
@@ -1334,14 +1340,19 @@ std::vector<Row> WriteReport(Context& c, bool plots, const std::function<void(co
   std::unique_ptr<FigurePlotter> plotter;
   if (plots && !out.empty() && fs::exists(script) && fs::exists("/usr/bin/python3")) {
     plotter = std::make_unique<FigurePlotter>(script, out, c.threads());
+    plotter->Start();
     c.on_figure_run = [&plotter](const Run& r) { plotter->Submit("run " + r.run_dir); };
   }
   struct Reset {
     Context& c;
     ~Reset() { c.on_figure_run = nullptr; }
   } reset{c};
+  const bool timing = std::getenv("HELMSMAN_REPRODUCE_TIMES") != nullptr;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto since = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   auto rows = ReproduceAll(c, progress);
   const std::string comparison = CompareOptimizers(c);
+  if (timing) std::fprintf(stderr, "reproduce: targets and optimisations done at %.2f s\n", since());
   WriteFileAtomic((fs::path(out) / "reproduction.csv").string(), ToCsv(rows));
   std::vector<std::string> figures;
   if (plots) {
@@ -1349,6 +1360,7 @@ std::vector<Row> WriteReport(Context& c, bool plots, const std::function<void(co
     if (plotter) {
       plotter->Submit("optim " + out);
       ok = plotter->Finish();
+      if (timing) std::fprintf(stderr, "reproduce: figures done at %.2f s\n", since());
     } else {  // no plot_runs.py (an installed copy without it): one tools/plot per run
       const std::string plot = (fs::path(source) / "tools" / "plot").string();
       for (const Run* r : c.runs()) {

@@ -96,7 +96,8 @@ std::string J(double v, int digits = 10) { return std::isfinite(v) ? G(v, digits
 std::string FindData(const std::string& rel, const std::string& share_rel) {
   fs::path src = fs::path(HELMSMAN_SOURCE_DIR) / rel;
   if (fs::exists(src)) return src.string();
-  fs::path share = boost::dll::program_location().parent_path().parent_path() / "share" / "helmsman" / share_rel;
+  fs::path share =
+      boost::dll::program_location().parent_path().parent_path() / "share" / "helmsman" / share_rel;
   if (fs::exists(share)) return share.string();
   return src.string();  // the error then names the source-tree path
 }
@@ -110,7 +111,8 @@ int ParseInt(const std::string& s, const std::string& opt) {
     pos = std::string::npos;
   }
   if (pos != s.size()) throw FitUsage(opt + ": '" + s + "' is not an integer");
-  if (v < 0 || v > kMaxOrder) throw FitUsage(opt + ": order " + s + " out of range; allowed 0.." + std::to_string(kMaxOrder));
+  if (v < 0 || v > kMaxOrder)
+    throw FitUsage(opt + ": order " + s + " out of range; allowed 0.." + std::to_string(kMaxOrder));
   return v;
 }
 
@@ -170,8 +172,9 @@ void MakeDir(const std::string& dir) {
 // ------------------------------------------------------------------------------------------
 int SwitchingCurve(const std::map<std::string, std::string>& o, bool quiet) {
   const std::vector<int> orders = ParseOrderList(Opt(o, "--orders", "1-5"), "--orders");
-  const std::string data = Opt(o, "--data", FindData("configs/uhrin1976/table_III_4_switching_points.csv",
-                                                     "configs/uhrin1976/table_III_4_switching_points.csv"));
+  const std::string data = Opt(o, "--data",
+                               FindData("configs/uhrin1976/table_III_4_switching_points.csv",
+                                        "configs/uhrin1976/table_III_4_switching_points.csv"));
   const std::string out = Opt(o, "--out", "out/fit");
   const SwitchingPoints p = LoadSwitchingPoints(data);
   for (int m : orders)
@@ -183,7 +186,8 @@ int SwitchingCurve(const std::map<std::string, std::string>& o, bool quiet) {
 
   std::ostringstream coef, ord, pts, curve, js;
   coef << "order,power,coefficient,table_III_5,abs_diff,rel_diff\n";
-  ord << "order,n,sse,table_III_5_sse,sse_rel_diff,rms,avg_error_ft,thesis_avg_error_ft,check_rms,cond_scaled,cond_raw,"
+  ord << "order,n,sse,table_III_5_sse,sse_rel_diff,rms,avg_error_ft,thesis_avg_error_ft,check_rms,cond_"
+         "scaled,cond_raw,"
          "ill_conditioned\n";
   std::vector<double> check_rms;
   for (const PolyFit& f : fits) {
@@ -193,7 +197,8 @@ int SwitchingCurve(const std::map<std::string, std::string>& o, bool quiet) {
       coef << f.order << "," << k << "," << G(c);
       if (printed) {
         const double t = kTableIII5[static_cast<std::size_t>(f.order - 1)][static_cast<std::size_t>(k)];
-        coef << "," << G(t) << "," << G(std::fabs(c - t), 4) << "," << G(t != 0 ? std::fabs(c - t) / std::fabs(t) : 0, 4);
+        coef << "," << G(t) << "," << G(std::fabs(c - t), 4) << ","
+             << G(t != 0 ? std::fabs(c - t) / std::fabs(t) : 0, 4);
       } else {
         coef << ",,,";
       }
@@ -249,14 +254,17 @@ int SwitchingCurve(const std::map<std::string, std::string>& o, bool quiet) {
     const PolyFit& f = fits[i];
     const bool printed = f.order >= 1 && f.order <= 5;
     js << "    {\"order\": " << f.order << ", \"coefficients\": [";
-    for (int k = 0; k <= f.order; ++k) js << (k ? ", " : "") << J(f.coefficients[static_cast<std::size_t>(k)]);
-    js << "], \"sse\": " << J(f.sse) << ", \"rms\": " << J(f.rms) << ", \"avg_error_ft\": " << J(f.rms * kShipLengthFt)
-       << ", \"check_rms\": " << J(check_rms[i]) << ", \"cond_scaled\": " << J(f.cond_scaled, 6)
-       << ", \"cond_raw\": " << J(f.cond_raw, 6) << ", \"ill_conditioned\": " << (f.ill_conditioned ? "true" : "false");
+    for (int k = 0; k <= f.order; ++k)
+      js << (k ? ", " : "") << J(f.coefficients[static_cast<std::size_t>(k)]);
+    js << "], \"sse\": " << J(f.sse) << ", \"rms\": " << J(f.rms)
+       << ", \"avg_error_ft\": " << J(f.rms * kShipLengthFt) << ", \"check_rms\": " << J(check_rms[i])
+       << ", \"cond_scaled\": " << J(f.cond_scaled, 6) << ", \"cond_raw\": " << J(f.cond_raw, 6)
+       << ", \"ill_conditioned\": " << (f.ill_conditioned ? "true" : "false");
     if (printed) {
       js << ", \"table_III_5\": {\"coefficients\": [";
       for (int k = 0; k <= f.order; ++k)
-        js << (k ? ", " : "") << J(kTableIII5[static_cast<std::size_t>(f.order - 1)][static_cast<std::size_t>(k)]);
+        js << (k ? ", " : "")
+           << J(kTableIII5[static_cast<std::size_t>(f.order - 1)][static_cast<std::size_t>(k)]);
       js << "], \"sse\": " << J(kTableIII5Sse[static_cast<std::size_t>(f.order - 1)]) << "}";
       if (kAvgErrorFt[static_cast<std::size_t>(f.order - 1)] > 0)
         js << ", \"thesis_avg_error_ft\": " << J(kAvgErrorFt[static_cast<std::size_t>(f.order - 1)]);
@@ -267,8 +275,10 @@ int SwitchingCurve(const std::map<std::string, std::string>& o, bool quiet) {
 
   MakeDir(out);
   const std::vector<std::pair<std::string, std::string>> files = {
-      {"fit_switching_coefficients.csv", coef.str()}, {"fit_switching_orders.csv", ord.str()},
-      {"fit_switching_points.csv", pts.str()},       {"fit_switching_curve.csv", curve.str()},
+      {"fit_switching_coefficients.csv", coef.str()},
+      {"fit_switching_orders.csv", ord.str()},
+      {"fit_switching_points.csv", pts.str()},
+      {"fit_switching_curve.csv", curve.str()},
       {"fit_switching_summary.json", js.str()}};
   for (const auto& f : files) WriteFileAtomic((fs::path(out) / f.first).string(), f.second);
   if (!quiet) {
@@ -297,8 +307,8 @@ struct CurveResult {
   PolyFit fit;
   const C2Row* c2 = nullptr;
   const std::vector<double>* famic = nullptr;
-  double famic_sse = NAN;            // FAMIC polynomial vs this SLOPES column
-  double famic_recovery_err = NAN;   // max |c - c_famic| / max|c_famic| refitting FAMIC's own nodes
+  double famic_sse = NAN;           // FAMIC polynomial vs this SLOPES column
+  double famic_recovery_err = NAN;  // max |c - c_famic| / max|c_famic| refitting FAMIC's own nodes
   int famic_order = -1;
 };
 
@@ -312,13 +322,15 @@ int Interaction(const std::map<std::string, std::string>& o, bool quiet) {
   if (end_rows != "keep" && end_rows != "drop")
     throw FitUsage("--end-rows: '" + end_rows + "' is not a choice; allowed: keep, drop");
   const bool drop_ends = end_rows == "drop";
-  const std::string ydata = Opt(o, "--y-data", FindData("plugins/interaction_slopes/data/slopes_Y_force.csv",
-                                                        "interaction_slopes/slopes_Y_force.csv"));
-  const std::string ndata = Opt(o, "--n-data", FindData("plugins/interaction_slopes/data/slopes_N_moment.csv",
-                                                        "interaction_slopes/slopes_N_moment.csv"));
-  const std::string famic_file =
-      Opt(o, "--famic", FindData("plugins/interaction_famic/data/famic_coefficients.csv",
-                                 "interaction_famic/famic_coefficients.csv"));
+  const std::string ydata = Opt(o, "--y-data",
+                                FindData("plugins/interaction_slopes/data/slopes_Y_force.csv",
+                                         "interaction_slopes/slopes_Y_force.csv"));
+  const std::string ndata = Opt(o, "--n-data",
+                                FindData("plugins/interaction_slopes/data/slopes_N_moment.csv",
+                                         "interaction_slopes/slopes_N_moment.csv"));
+  const std::string famic_file = Opt(o, "--famic",
+                                     FindData("plugins/interaction_famic/data/famic_coefficients.csv",
+                                              "interaction_famic/famic_coefficients.csv"));
   std::vector<int> fixed;
   const bool rule_thesis = orders_s == "thesis", rule_auto = orders_s == "auto";
   if (!rule_thesis && !rule_auto) fixed = ParseOrderList(orders_s, "--orders");
@@ -333,7 +345,7 @@ int Interaction(const std::map<std::string, std::string>& o, bool quiet) {
     rows_used.push_back(i - 1);
   }
   const int npts = static_cast<int>(X.size());
-  std::map<std::string, std::vector<double>> data_of;                   // curve -> values
+  std::map<std::string, std::vector<double>> data_of;  // curve -> values
   for (const char* tb : {"y", "n"}) {
     if (table != "both" && table != tb) continue;
     const SlopesTable t = LoadSlopesTable(std::string(tb) == "y" ? ydata : ndata);
@@ -402,8 +414,8 @@ int Interaction(const std::map<std::string, std::string>& o, bool quiet) {
         << G(std::sqrt(f.sse / npts)) << "," << G(f.cond_scaled, 6) << "," << G(f.cond_raw, 6) << ","
         << (f.ill_conditioned ? 1 : 0);
     if (r.c2)
-      cur << "," << r.c2->best_order << "," << G(r.c2->best_sse) << "," << G(r.c2->best_ebar) << "," << r.c2->mod_order
-          << "," << G(r.c2->mod_sse) << "," << G(r.c2->mod_ebar);
+      cur << "," << r.c2->best_order << "," << G(r.c2->best_sse) << "," << G(r.c2->best_ebar) << ","
+          << r.c2->mod_order << "," << G(r.c2->mod_sse) << "," << G(r.c2->mod_ebar);
     else
       cur << ",,,,,,";
     if (r.famic)
@@ -423,54 +435,63 @@ int Interaction(const std::map<std::string, std::string>& o, bool quiet) {
     const auto& y = data_of.at(r.curve);
     for (std::size_t i = 0; i < X.size(); ++i) {
       const double p = EvalPolynomial(f.coefficients, X[i]);
-      pts << head << "," << (rows_used[i] + 1) << "," << G(X[i]) << "," << G(X[i] * 250.0) << "," << G(y[i]) << "," << G(p) << ","
-          << G(y[i] - p) << "," << (r.famic ? G(EvalPolynomial(*r.famic, X[i])) : "") << "\n";
+      pts << head << "," << (rows_used[i] + 1) << "," << G(X[i]) << "," << G(X[i] * 250.0) << "," << G(y[i])
+          << "," << G(p) << "," << G(y[i] - p) << "," << (r.famic ? G(EvalPolynomial(*r.famic, X[i])) : "")
+          << "\n";
     }
     for (int s = -110; s <= 110; ++s) {
       const double x = 0.02 * s;
-      dense << head << "," << G(x) << "," << G(x * 250.0) << "," << G(EvalPolynomial(f.coefficients, x)) << ","
-            << (r.famic ? G(EvalPolynomial(*r.famic, x)) : "") << "\n";
+      dense << head << "," << G(x) << "," << G(x * 250.0) << "," << G(EvalPolynomial(f.coefficients, x))
+            << "," << (r.famic ? G(EvalPolynomial(*r.famic, x)) : "") << "\n";
     }
   }
   int n_ill = 0;
   for (const CurveResult& r : res) n_ill += r.fit.ill_conditioned ? 1 : 0;
   js << "{\n  \"what\": \"interaction curve fits of the SLOPES table (Tables C-1/C-2 procedure)\",\n";
   js << "  \"y_data\": \"" << JsonEscape(ydata) << "\",\n  \"n_data\": \"" << JsonEscape(ndata) << "\",\n";
-  js << "  \"famic\": \"" << JsonEscape(famic_file) << "\",\n  \"orders\": \"" << JsonEscape(orders_s) << "\",\n";
+  js << "  \"famic\": \"" << JsonEscape(famic_file) << "\",\n  \"orders\": \"" << JsonEscape(orders_s)
+     << "\",\n";
   js << "  \"variable\": \"X = DX_ft/250 = 0.2*(I-12), DX_ft = -550..+550 ft every 50 ft\",\n";
   js << "  \"end_rows\": \"" << end_rows << "\",\n  \"n_points\": " << npts << ",\n";
-  js << "  \"ebar_definition\": \"sqrt(sum e^2 / n_points) (Table C-2: n = 23)\",\n  \"ill_conditioned_count\": " << n_ill << ",\n";
+  js << "  \"ebar_definition\": \"sqrt(sum e^2 / n_points) (Table C-2: n = 23)\",\n  "
+        "\"ill_conditioned_count\": "
+     << n_ill << ",\n";
   js << "  \"curves\": [\n";
   for (std::size_t i = 0; i < res.size(); ++i) {
     const CurveResult& r = res[i];
-    js << "    {\"curve\": \"" << r.curve << "\", \"J\": " << r.J << ", \"dy_ft\": " << J(r.dy_ft) << ", \"order\": "
-       << r.fit.order << ", \"order_rule\": \"" << r.order_rule << "\", \"sse\": " << J(r.fit.sse)
-       << ", \"ebar\": " << J(std::sqrt(r.fit.sse / npts)) << ", \"cond_scaled\": " << J(r.fit.cond_scaled, 6)
-       << ", \"cond_raw\": " << J(r.fit.cond_raw, 6) << ", \"ill_conditioned\": " << (r.fit.ill_conditioned ? "true" : "false");
+    js << "    {\"curve\": \"" << r.curve << "\", \"J\": " << r.J << ", \"dy_ft\": " << J(r.dy_ft)
+       << ", \"order\": " << r.fit.order << ", \"order_rule\": \"" << r.order_rule
+       << "\", \"sse\": " << J(r.fit.sse) << ", \"ebar\": " << J(std::sqrt(r.fit.sse / npts))
+       << ", \"cond_scaled\": " << J(r.fit.cond_scaled, 6) << ", \"cond_raw\": " << J(r.fit.cond_raw, 6)
+       << ", \"ill_conditioned\": " << (r.fit.ill_conditioned ? "true" : "false");
     if (!r.fit.note.empty()) js << ", \"note\": \"" << JsonEscape(r.fit.note) << "\"";
     if (r.c2)
-      js << ", \"table_C_2\": {\"best_order\": " << r.c2->best_order << ", \"best_sse\": " << J(r.c2->best_sse)
-         << ", \"best_ebar\": " << J(r.c2->best_ebar) << ", \"mod_order\": " << r.c2->mod_order
-         << ", \"mod_sse\": " << J(r.c2->mod_sse) << ", \"mod_ebar\": " << J(r.c2->mod_ebar) << "}";
+      js << ", \"table_C_2\": {\"best_order\": " << r.c2->best_order
+         << ", \"best_sse\": " << J(r.c2->best_sse) << ", \"best_ebar\": " << J(r.c2->best_ebar)
+         << ", \"mod_order\": " << r.c2->mod_order << ", \"mod_sse\": " << J(r.c2->mod_sse)
+         << ", \"mod_ebar\": " << J(r.c2->mod_ebar) << "}";
     if (r.famic)
-      js << ", \"famic_sse_vs_slopes\": " << J(r.famic_sse) << ", \"famic_ebar_vs_slopes\": "
-         << J(std::sqrt(r.famic_sse / npts)) << ", \"famic_recovery_rel_err\": " << J(r.famic_recovery_err, 4);
+      js << ", \"famic_sse_vs_slopes\": " << J(r.famic_sse)
+         << ", \"famic_ebar_vs_slopes\": " << J(std::sqrt(r.famic_sse / npts))
+         << ", \"famic_recovery_rel_err\": " << J(r.famic_recovery_err, 4);
     js << "}" << (i + 1 < res.size() ? "," : "") << "\n";
   }
   js << "  ]\n}\n";
 
   MakeDir(out);
   const std::vector<std::pair<std::string, std::string>> files = {
-      {"fit_interaction_curves.csv", cur.str()}, {"fit_interaction_coefficients.csv", coef.str()},
-      {"fit_interaction_points.csv", pts.str()}, {"fit_interaction_dense.csv", dense.str()},
+      {"fit_interaction_curves.csv", cur.str()},
+      {"fit_interaction_coefficients.csv", coef.str()},
+      {"fit_interaction_points.csv", pts.str()},
+      {"fit_interaction_dense.csv", dense.str()},
       {"fit_interaction_summary.json", js.str()}};
   for (const auto& f : files) WriteFileAtomic((fs::path(out) / f.first).string(), f.second);
   if (!quiet) {
     std::cout << "curve  order  sum e^2     ebar    (C-2 mod: order ebar)  FAMIC-vs-SLOPES ebar\n";
     for (const CurveResult& r : res) {
       char b[200];
-      std::snprintf(b, sizeof b, "%-5s  %5d  %-10.5g  %-6.3f  %-22s %s%s\n", r.curve.c_str(), r.fit.order, r.fit.sse,
-                    std::sqrt(r.fit.sse / npts),
+      std::snprintf(b, sizeof b, "%-5s  %5d  %-10.5g  %-6.3f  %-22s %s%s\n", r.curve.c_str(), r.fit.order,
+                    r.fit.sse, std::sqrt(r.fit.sse / npts),
                     r.c2 ? (std::to_string(r.c2->mod_order) + " " + G(r.c2->mod_ebar, 4)).c_str() : "-",
                     r.famic ? G(std::sqrt(r.famic_sse / npts), 4).c_str() : "-",
                     r.fit.ill_conditioned ? "  (ill-conditioned)" : "");
@@ -484,7 +505,8 @@ int Interaction(const std::map<std::string, std::string>& o, bool quiet) {
 
 }  // namespace
 
-int CmdFit(const std::vector<std::string>& args, const std::vector<std::string>& /*plugin_dirs*/, bool quiet) {
+int CmdFit(const std::vector<std::string>& args, const std::vector<std::string>& /*plugin_dirs*/,
+           bool quiet) {
   try {
     if (args.empty() || args[0] == "-h" || args[0] == "--help") {
       if (args.empty()) throw FitUsage("fit needs a procedure: switching-curve or interaction");
@@ -494,8 +516,10 @@ int CmdFit(const std::vector<std::string>& args, const std::vector<std::string>&
     if (args[0] == "switching-curve")
       return SwitchingCurve(ParseOptions(args, 1, {"--orders", "--data", "--out"}), quiet);
     if (args[0] == "interaction")
-      return Interaction(ParseOptions(args, 1, {"--table", "--orders", "--out", "--end-rows", "--y-data", "--n-data", "--famic"}),
-                         quiet);
+      return Interaction(
+          ParseOptions(args, 1,
+                       {"--table", "--orders", "--out", "--end-rows", "--y-data", "--n-data", "--famic"}),
+          quiet);
     throw FitUsage("unknown fit procedure '" + args[0] + "'; allowed: switching-curve, interaction");
   } catch (const FitUsage& e) {
     std::cerr << "helmsman: fit: " << e.what() << "\n" << kFitUsage;

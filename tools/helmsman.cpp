@@ -45,7 +45,8 @@ const char* kUsage =
     "  interaction [--model TYPE ...] [--param TYPE.key=value ...] [--dx-min L] [--dx-max L]\n"
     "              [--dx-step L] [--dy L,L,...] [--cdot1 U] [--cdot2 U] [--out DIR]\n"
     "                      tabulate interaction models over an ADX x ADY grid: DIR/interaction_grid.csv,\n"
-    "                      DIR/interaction_compare.csv (SLOPES-FAMIC differences); plot with tools/plot DIR;\n"
+    "                      DIR/interaction_compare.csv (SLOPES-FAMIC differences); plot with tools/plot "
+    "DIR;\n"
     "                      --cdot1/--cdot2 (surge speeds of A/B) act only through a model's speed factor,\n"
     "                      e.g. --param interaction_famic.speed_factor=reference_speed_squared\n"
     "  reproduce [--out DIR] [--source DIR] [--no-plots]\n"
@@ -98,21 +99,23 @@ std::string Num(double v) {
   return os.str();
 }
 
-std::string SummaryJson(const Scenario& s, const PluginHost& host, const RunResult& r,
-                        const ScenarioData& d, const std::vector<std::string>& overrides) {
+std::string SummaryJson(const Scenario& s, const PluginHost& host, const RunResult& r, const ScenarioData& d,
+                        const std::vector<std::string>& overrides) {
   std::ostringstream j;
   j << "{\n";
   j << "  \"scenario\": \"" << JsonEscape(s.name()) << "\",\n";
   j << "  \"description\": \"" << JsonEscape(s.description()) << "\",\n";
   j << "  \"file\": \"" << JsonEscape(s.file()) << "\",\n";
   j << "  \"overrides\": [";
-  for (std::size_t i = 0; i < overrides.size(); ++i) j << (i ? ", " : "") << "\"" << JsonEscape(overrides[i]) << "\"";
+  for (std::size_t i = 0; i < overrides.size(); ++i)
+    j << (i ? ", " : "") << "\"" << JsonEscape(overrides[i]) << "\"";
   j << "],\n";
   j << "  \"plugins\": [\n";
   for (std::size_t i = 0; i < host.libraries().size(); ++i) {
     const auto& l = host.libraries()[i];
     j << "    {\"name\": \"" << JsonEscape(l.name) << "\", \"version\": \"" << JsonEscape(l.version)
-      << "\", \"path\": \"" << JsonEscape(l.path) << "\"}" << (i + 1 < host.libraries().size() ? "," : "") << "\n";
+      << "\", \"path\": \"" << JsonEscape(l.path) << "\"}" << (i + 1 < host.libraries().size() ? "," : "")
+      << "\n";
   }
   j << "  ],\n";
   const auto& ic = s.integrator();
@@ -135,13 +138,16 @@ std::string SummaryJson(const Scenario& s, const PluginHost& host, const RunResu
     for (std::size_t a = 0; a < v.actuators.size(); ++a)
       j << (a ? ", " : "") << "\"" << JsonEscape(v.actuators[a].type) << "\"";
     j << "],\n";
-    j << "     \"final\": {\"x_L\": " << Num(k.x) << ", \"y_L\": " << Num(k.y) << ", \"psi_deg\": "
-      << Num(k.psi * kRadToDeg) << ", \"u\": " << Num(k.u) << ", \"v\": " << Num(k.v) << ", \"r\": " << Num(k.r);
+    j << "     \"final\": {\"x_L\": " << Num(k.x) << ", \"y_L\": " << Num(k.y)
+      << ", \"psi_deg\": " << Num(k.psi * kRadToDeg) << ", \"u\": " << Num(k.u) << ", \"v\": " << Num(k.v)
+      << ", \"r\": " << Num(k.r);
     // The hull's own recorded values (e.g. rudder_deg of the thesis hulls), then the commands.
     const auto hull_cols = v.hull->RecordColumns().names;
     std::vector<double> hull_vals(hull_cols.size(), 0.0);
-    if (!hull_cols.empty()) v.hull->Record(r.final_state.data() + v.hull_states.offset, d.signals[i], hull_vals.data());
-    for (std::size_t c = 0; c < hull_cols.size(); ++c) j << ", \"" << JsonEscape(hull_cols[c]) << "\": " << Num(hull_vals[c]);
+    if (!hull_cols.empty())
+      v.hull->Record(r.final_state.data() + v.hull_states.offset, d.signals[i], hull_vals.data());
+    for (std::size_t c = 0; c < hull_cols.size(); ++c)
+      j << ", \"" << JsonEscape(hull_cols[c]) << "\": " << Num(hull_vals[c]);
     j << ", \"commands\": {";
     for (std::size_t c = 0; c < v.layout.commands.size(); ++c)
       j << (c ? ", " : "") << "\"" << JsonEscape(v.layout.commands[c].name) << "\": " << Num(d.cmd[i][c]);
@@ -158,8 +164,9 @@ std::string SummaryJson(const Scenario& s, const PluginHost& host, const RunResu
   j << "],\n";
   j << "  \"events\": [";
   for (std::size_t i = 0; i < r.events.size(); ++i)
-    j << (i ? ", " : "") << "{\"T\": " << Num(r.events[i].T) << ", \"t_s\": " << Num(r.events[i].T * s.time_scale_s())
-      << ", \"what\": \"" << JsonEscape(r.events[i].what) << "\"}";
+    j << (i ? ", " : "") << "{\"T\": " << Num(r.events[i].T)
+      << ", \"t_s\": " << Num(r.events[i].T * s.time_scale_s()) << ", \"what\": \""
+      << JsonEscape(r.events[i].what) << "\"}";
   j << "]\n}\n";
   return j.str();
 }
@@ -168,8 +175,8 @@ int CmdRun(const std::vector<std::string>& args, const std::vector<std::string>&
   po::options_description od("run");
   std::string out;
   std::vector<std::string> sets, files;
-  od.add_options()("out", po::value(&out))("set", po::value(&sets)->composing())(
-      "scenario", po::value(&files));
+  od.add_options()("out", po::value(&out))("set", po::value(&sets)->composing())("scenario",
+                                                                                 po::value(&files));
   po::positional_options_description pos;
   pos.add("scenario", -1);
   po::variables_map vm;
@@ -243,11 +250,13 @@ int CmdCheck(const std::vector<std::string>& files, const std::vector<std::strin
 }
 
 int CmdPlugins(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs) {
-  if (!args.empty()) throw UsageError("plugins takes no arguments: unexpected argument '" + args.front() + "'");
+  if (!args.empty())
+    throw UsageError("plugins takes no arguments: unexpected argument '" + args.front() + "'");
   PluginHost& host = ProcessHost();
   LoadPlugins(host, plugin_dirs);
   std::cout << "libraries:\n";
-  for (const auto& l : host.libraries()) std::cout << "  " << l.name << " " << l.version << "  " << l.path << "\n";
+  for (const auto& l : host.libraries())
+    std::cout << "  " << l.name << " " << l.version << "  " << l.path << "\n";
   std::cout << "types:\n";
   for (const auto& e : host.registry().entries()) {
     std::string lib = e.library == "built-in" ? "built-in" : fs::path(e.library).filename().string();
@@ -263,7 +272,8 @@ int CmdPlugins(const std::vector<std::string>& args, const std::vector<std::stri
 int CmdInteraction(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs) {
   po::options_description od("interaction");
   std::vector<std::string> models, params;
-  std::string out = "out/interaction", dys = "0.0947,0.1137,0.1326,0.1516,0.1705,0.1895,0.2084,0.2274,0.2463,0.2653,0.2842";
+  std::string out = "out/interaction",
+              dys = "0.0947,0.1137,0.1326,0.1516,0.1705,0.1895,0.2084,0.2274,0.2463,0.2653,0.2842";
   double dx_min = -1.2, dx_max = 1.2, dx_step = 0.01, cdot1 = 1.0, cdot2 = 1.0;
   od.add_options()("model", po::value(&models)->composing())("param", po::value(&params)->composing())(
       "dx-min", po::value(&dx_min))("dx-max", po::value(&dx_max))("dx-step", po::value(&dx_step))(
@@ -272,14 +282,18 @@ int CmdInteraction(const std::vector<std::string>& args, const std::vector<std::
   po::store(po::command_line_parser(args).options(od).run(), vm);
   po::notify(vm);
   if (models.empty()) models = {"interaction_slopes", "interaction_famic"};
-  for (const auto& [name, v] : {std::pair<const char*, double>{"dx-min", dx_min}, {"dx-max", dx_max}, {"dx-step", dx_step},
-                                 {"cdot1", cdot1}, {"cdot2", cdot2}})
+  for (const auto& [name, v] : {std::pair<const char*, double>{"dx-min", dx_min},
+                                {"dx-max", dx_max},
+                                {"dx-step", dx_step},
+                                {"cdot1", cdot1},
+                                {"cdot2", cdot2}})
     if (!std::isfinite(v)) throw UsageError(std::string("--") + name + " must be a finite number");
   if (!(dx_step > 0) || !(dx_max > dx_min)) throw UsageError("need dx-max > dx-min and dx-step > 0");
   // At most 1e6 ADX points per DY curve (the count is formed in double: no integer overflow).
   const double nx_d = std::floor((dx_max - dx_min) / dx_step + 1e-9) + 1;
   if (!(nx_d <= 1e6))
-    throw UsageError("--dx-step " + Num(dx_step) + " gives " + Num(nx_d) + " ADX points from --dx-min to --dx-max; "
+    throw UsageError("--dx-step " + Num(dx_step) + " gives " + Num(nx_d) +
+                     " ADX points from --dx-min to --dx-max; "
                      "at most 1000000 are allowed: use a larger step");
   // --dy: a comma-separated list of numbers; an empty list or an empty entry is an error.
   std::vector<double> dy;
@@ -311,7 +325,8 @@ int CmdInteraction(const std::vector<std::string>& args, const std::vector<std::
   for (const auto& p : params) {
     const auto dot = p.find('.'), eq = p.find('=');
     if (dot == std::string::npos || eq == std::string::npos || dot > eq || dot == 0 || eq == dot + 1)
-      throw UsageError("--param " + p + ": expected TYPE.key=value, e.g. --param interaction_famic.speed_factor=...");
+      throw UsageError("--param " + p +
+                       ": expected TYPE.key=value, e.g. --param interaction_famic.speed_factor=...");
     const std::string type = p.substr(0, dot);
     if (std::find(models.begin(), models.end(), type) == models.end()) {
       std::string list;
@@ -352,8 +367,8 @@ int CmdInteraction(const std::vector<std::string>& args, const std::vector<std::
         VesselInfo b{nullptr, Kinematics{x, y, 0, cdot2, 0, 0}};
         // Forces on both ships: ask for them by evaluating with apply_to as configured.
         const PairForces f = built[k]->Calc(0.0, a, b);
-        grid << models[k] << "," << x << "," << y << "," << f.Ya * 1e5 << "," << f.Na * 1e5 << "," << f.Yb * 1e5
-             << "," << f.Nb * 1e5 << "\n";
+        grid << models[k] << "," << x << "," << y << "," << f.Ya * 1e5 << "," << f.Na * 1e5 << ","
+             << f.Yb * 1e5 << "," << f.Nb * 1e5 << "\n";
         on_b[k].push_back({f.Yb * 1e5, f.Nb * 1e5});
       }
     }
@@ -402,11 +417,13 @@ std::string SourceDir(const std::string& given) {
   throw UsageError("cannot find the Helmsman configs; pass --source DIR");
 }
 
-int CmdReproduce(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs, bool quiet) {
+int CmdReproduce(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs,
+                 bool quiet) {
   po::options_description od("reproduce");
   std::string out = "out/reproduce", source;
   bool no_plots = false;
-  od.add_options()("out", po::value(&out))("source", po::value(&source))("no-plots", po::bool_switch(&no_plots));
+  od.add_options()("out", po::value(&out))("source", po::value(&source))("no-plots",
+                                                                         po::bool_switch(&no_plots));
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(od).run(), vm);
   po::notify(vm);
@@ -423,8 +440,9 @@ int CmdReproduce(const std::vector<std::string>& args, const std::vector<std::st
   if (!quiet && isatty(2)) std::cerr << "\r" << std::string(40, ' ') << "\r";
   int pass = 0, dev = 0, ny = 0;
   for (const auto& r : rows) (r.status == "pass" ? pass : r.status == "deviates" ? dev : ny)++;
-  std::cout << "reproduce: " << pass << " pass, " << dev << " deviate, " << ny << " not yet, of " << rows.size()
-            << " targets; wrote " << out << "/reproduction.csv and " << out << "/reproduction.md\n";
+  std::cout << "reproduce: " << pass << " pass, " << dev << " deviate, " << ny << " not yet, of "
+            << rows.size() << " targets; wrote " << out << "/reproduction.csv and " << out
+            << "/reproduction.md\n";
   dir.Keep();
   return 0;
 }
@@ -463,8 +481,9 @@ int main(int argc, char** argv) {
     if (cmd == "fit") return CmdFit(rest, plugin_dirs, quiet);
     if (cmd == "manoeuvre") return CmdManoeuvre(rest, plugin_dirs, quiet);
     if (cmd == "sweep") return CmdSweep(rest, plugin_dirs, quiet);
-    throw UsageError("unknown command '" + cmd +
-                     "'; commands: run, check, plugins, interaction, reproduce, optimize, fit, manoeuvre, sweep");
+    throw UsageError(
+        "unknown command '" + cmd +
+        "'; commands: run, check, plugins, interaction, reproduce, optimize, fit, manoeuvre, sweep");
   } catch (const UsageError& e) {
     std::cerr << "helmsman: " << e.what() << "\n" << kUsage;
     return 2;

@@ -95,7 +95,8 @@ std::string CheckpointText(const optimize::Spec& s, const std::string& fp, const
   return os.str();
 }
 
-std::vector<Evaluation> ReadCheckpoint(const std::string& path, const optimize::Spec& s, const std::string& fp) {
+std::vector<Evaluation> ReadCheckpoint(const std::string& path, const optimize::Spec& s,
+                                       const std::string& fp) {
   std::ifstream in(path);
   std::vector<Evaluation> out;
   std::string line;
@@ -112,7 +113,8 @@ std::vector<Evaluation> ReadCheckpoint(const std::string& path, const optimize::
       if (v != fp)
         throw ConfigError(path + ":" + std::to_string(lineno) +
                           ": error: the checkpoint belongs to a different optimisation file or scenario "
-                          "(fingerprint " + v + ", now " + fp + "); delete it or use another --out");
+                          "(fingerprint " +
+                          v + ", now " + fp + "); delete it or use another --out");
       fp_ok = true;
     } else if (tag == "eval") {
       Evaluation e;
@@ -130,8 +132,8 @@ std::vector<Evaluation> ReadCheckpoint(const std::string& path, const optimize::
 
 void LoadPluginDirs(PluginHost& host, const std::vector<std::string>& extra) { host.LoadSearchPath(extra); }
 
-std::string Json(const optimize::Spec& s, const Optimizer& opt, const OptimResult& r, long replayed, double wall,
-                 long new_evals) {
+std::string Json(const optimize::Spec& s, const Optimizer& opt, const OptimResult& r, long replayed,
+                 double wall, long new_evals) {
   std::ostringstream j;
   j << "{\n  \"optimization\": \"" << JsonEscape(s.name) << "\",\n";
   j << "  \"file\": \"" << JsonEscape(s.file) << "\",\n";
@@ -150,7 +152,8 @@ std::string Json(const optimize::Spec& s, const Optimizer& opt, const OptimResul
   j << "  \"replayed_evaluations\": " << replayed << ",\n";
   j << "  \"new_evaluations\": " << new_evals << ",\n";
   j << "  \"wall_s\": " << Num17(wall) << ",\n";
-  j << "  \"wall_s_per_new_evaluation\": " << (new_evals > 0 ? Num17(wall / new_evals) : std::string("null")) << "\n";
+  j << "  \"wall_s_per_new_evaluation\": " << (new_evals > 0 ? Num17(wall / new_evals) : std::string("null"))
+    << "\n";
   j << "}\n";
   return j.str();
 }
@@ -161,8 +164,8 @@ std::string Json(const optimize::Spec& s, const Optimizer& opt, const OptimResul
 // candidates are evaluated in parallel threads as usual. Writes DIR/restarts.csv (one row per
 // restart: start, best point, cost, evaluations) and DIR/best.json (the best of all, with the
 // spread of the optima). Restarts do not resume from a checkpoint.
-int RunRestarts(const optimize::Spec& spec, Optimizer& opt, const optimize::Objective& obj, const std::string& out,
-                int restarts, std::uint64_t seed, bool quiet) {
+int RunRestarts(const optimize::Spec& spec, Optimizer& opt, const optimize::Objective& obj,
+                const std::string& out, int restarts, std::uint64_t seed, bool quiet) {
   OutputDir dir(out);
   std::ostringstream csv;
   csv << std::setprecision(17) << "restart";
@@ -176,7 +179,8 @@ int RunRestarts(const optimize::Spec& spec, Optimizer& opt, const optimize::Obje
     if (k > 0) {
       std::mt19937_64 g(random::StreamSeed(seed, static_cast<std::uint64_t>(k)));
       for (std::size_t i = 0; i < p.start.size(); ++i)
-        p.start[i] = p.lower[i] + static_cast<double>(g() >> 11) * (1.0 / 9007199254740992.0) * (p.upper[i] - p.lower[i]);
+        p.start[i] = p.lower[i] +
+                     static_cast<double>(g() >> 11) * (1.0 / 9007199254740992.0) * (p.upper[i] - p.lower[i]);
     }
     p.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<double>& f) {
       obj.EvaluateBatch(xs, f);
@@ -193,7 +197,8 @@ int RunRestarts(const optimize::Spec& spec, Optimizer& opt, const optimize::Obje
     for (double v : p.start) csv << "," << v;
     for (double v : r.x) csv << "," << v;
     csv << "," << r.f << "," << r.evaluations << "," << r.reason << "\n";
-    if (!quiet) std::cerr << spec.name << ": restart " << k + 1 << "/" << restarts << ": cost " << r.f << "\n";
+    if (!quiet)
+      std::cerr << spec.name << ": restart " << k + 1 << "/" << restarts << ": cost " << r.f << "\n";
     results.push_back(r);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -217,36 +222,40 @@ int RunRestarts(const optimize::Spec& spec, Optimizer& opt, const optimize::Obje
     return o.str();
   };
   std::ostringstream j;
-  j << std::setprecision(17) << "{\n  \"optimization\": \"" << JsonEscape(spec.name) << "\",\n  \"restarts\": " << restarts
-    << ",\n  \"seed\": " << seed << ",\n  \"best_restart\": " << best << ",\n  \"cost\": " << results[best].f
-    << ",\n  \"best\": {";
+  j << std::setprecision(17) << "{\n  \"optimization\": \"" << JsonEscape(spec.name)
+    << "\",\n  \"restarts\": " << restarts << ",\n  \"seed\": " << seed << ",\n  \"best_restart\": " << best
+    << ",\n  \"cost\": " << results[best].f << ",\n  \"best\": {";
   for (std::size_t i = 0; i < spec.params.size(); ++i)
     j << (i ? ", " : "") << "\"" << JsonEscape(spec.params[i].name) << "\": " << results[best].x[i];
   j << "},\n  \"spread\": {\"cost\": " << spread([](const OptimResult& r) { return r.f; });
   for (std::size_t i = 0; i < spec.params.size(); ++i)
-    j << ", \"" << JsonEscape(spec.params[i].name) << "\": " << spread([i](const OptimResult& r) { return r.x[i]; });
+    j << ", \"" << JsonEscape(spec.params[i].name)
+      << "\": " << spread([i](const OptimResult& r) { return r.x[i]; });
   j << "},\n  \"wall_time_s\": " << wall << "\n}\n";
   dir.Create();
   WriteFileAtomic((fs::path(out) / "restarts.csv").string(), csv.str());
   WriteFileAtomic((fs::path(out) / "best.json").string(), j.str());
   dir.Keep();
   if (!quiet)
-    std::cout << spec.name << ": best of " << restarts << " restarts: cost " << std::setprecision(10) << results[best].f
-              << " (restart " << best << "); wrote " << out << "/restarts.csv and " << out << "/best.json\n";
+    std::cout << spec.name << ": best of " << restarts << " restarts: cost " << std::setprecision(10)
+              << results[best].f << " (restart " << best << "); wrote " << out << "/restarts.csv and " << out
+              << "/best.json\n";
   return 0;
 }
 
 }  // namespace
 
-int CmdOptimize(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs, bool quiet) {
+int CmdOptimize(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs,
+                bool quiet) {
   po::options_description od("optimize");
   std::string out;
   std::vector<std::string> files;
   int threads = 0, restarts = 1;
   long stop_after = 0;
   double seed = 1975;
-  od.add_options()("out", po::value(&out))("threads", po::value(&threads))("stop-after", po::value(&stop_after))(
-      "restarts", po::value(&restarts))("seed", po::value(&seed))("file", po::value(&files));
+  od.add_options()("out", po::value(&out))("threads", po::value(&threads))(
+      "stop-after", po::value(&stop_after))("restarts", po::value(&restarts))("seed", po::value(&seed))(
+      "file", po::value(&files));
   po::positional_options_description pos;
   pos.add("file", -1);
   po::variables_map vm;
@@ -255,8 +264,10 @@ int CmdOptimize(const std::vector<std::string>& args, const std::vector<std::str
   if (files.size() != 1) throw po::error("optimize needs exactly one OPT.yaml");
   if (threads < 0 || stop_after < 0) throw po::error("--threads and --stop-after must be >= 0");
   if (restarts < 1 || restarts > 100000) throw po::error("--restarts must be in 1..100000");
-  if (!(seed >= 0 && seed < 9e15) || seed != std::floor(seed)) throw po::error("--seed must be a whole number >= 0");
-  if (restarts > 1 && stop_after > 0) throw po::error("--stop-after does not combine with --restarts (restarts do not resume)");
+  if (!(seed >= 0 && seed < 9e15) || seed != std::floor(seed))
+    throw po::error("--seed must be a whole number >= 0");
+  if (restarts > 1 && stop_after > 0)
+    throw po::error("--stop-after does not combine with --restarts (restarts do not resume)");
 
   PluginHost host;
   LoadPluginDirs(host, plugin_dirs);
@@ -282,9 +293,11 @@ int CmdOptimize(const std::vector<std::string>& args, const std::vector<std::str
   std::vector<Evaluation> history;
   const bool tty = !quiet && isatty(2);
   if (!quiet && !replay.empty())
-    std::cerr << spec.name << ": resuming from " << ckpt << " (" << replay.size() << " recorded evaluations)\n";
+    std::cerr << spec.name << ": resuming from " << ckpt << " (" << replay.size()
+              << " recorded evaluations)\n";
 
-  if (restarts > 1) return RunRestarts(spec, *L.optimizer, obj, out, restarts, static_cast<std::uint64_t>(seed), quiet);
+  if (restarts > 1)
+    return RunRestarts(spec, *L.optimizer, obj, out, restarts, static_cast<std::uint64_t>(seed), quiet);
 
   OptimProblem p = obj.Problem();
   p.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<double>& f) {
@@ -319,12 +332,14 @@ int CmdOptimize(const std::vector<std::string>& args, const std::vector<std::str
       WriteFileAtomic(hist, HistoryCsv(spec, history));
     }
     if (g_stop) throw Interrupted{"signal"};
-    if (stop_after > 0 && new_evals >= stop_after) throw Interrupted{"--stop-after " + std::to_string(stop_after)};
+    if (stop_after > 0 && new_evals >= stop_after)
+      throw Interrupted{"--stop-after " + std::to_string(stop_after)};
   };
   p.progress = [&](const OptimProgress& pr) {
     if (!tty) return;
     std::cerr << "\r" << spec.name << ": trials " << pr.trials << ", evaluations " << pr.evaluations << " ("
-              << replayed << " replayed), best cost " << std::setprecision(8) << pr.best_f << "    " << std::flush;
+              << replayed << " replayed), best cost " << std::setprecision(8) << pr.best_f << "    "
+              << std::flush;
   };
 
   auto prev_int = std::signal(SIGINT, OnSignal);
@@ -353,12 +368,15 @@ int CmdOptimize(const std::vector<std::string>& args, const std::vector<std::str
     WriteFileAtomic(ckpt, CheckpointText(spec, fp, history));
     WriteFileAtomic(hist, HistoryCsv(spec, history));
   }
-  WriteFileAtomic((fs::path(out) / "best.json").string(), Json(spec, *L.optimizer, r, replayed, wall, new_evals));
+  WriteFileAtomic((fs::path(out) / "best.json").string(),
+                  Json(spec, *L.optimizer, r, replayed, wall, new_evals));
   if (!quiet) {
     std::cout << spec.name << ": cost " << std::setprecision(10) << r.f << " at";
-    for (std::size_t i = 0; i < spec.params.size(); ++i) std::cout << " " << spec.params[i].name << "=" << r.x[i];
-    std::cout << "; " << r.evaluations << " evaluations (" << replayed << " replayed) in " << std::setprecision(3)
-              << wall << " s; " << r.reason << "; wrote " << out << "/best.json and " << out << "/history.csv\n";
+    for (std::size_t i = 0; i < spec.params.size(); ++i)
+      std::cout << " " << spec.params[i].name << "=" << r.x[i];
+    std::cout << "; " << r.evaluations << " evaluations (" << replayed << " replayed) in "
+              << std::setprecision(3) << wall << " s; " << r.reason << "; wrote " << out << "/best.json and "
+              << out << "/history.csv\n";
   }
   dir.Keep();
   return 0;

@@ -44,7 +44,11 @@ bool UnderMpi() {
 class Progress {
  public:
   Progress(std::size_t total, std::size_t already, bool quiet)
-      : total_(total), done_(already), start_done_(already), quiet_(quiet), t0_(std::chrono::steady_clock::now()) {}
+      : total_(total),
+        done_(already),
+        start_done_(already),
+        quiet_(quiet),
+        t0_(std::chrono::steady_clock::now()) {}
   void Done(bool ok, std::size_t dealt = 0) {
     ++done_;
     failures_ += ok ? 0 : 1;
@@ -53,8 +57,9 @@ class Progress {
     const double rate = el > 0 ? static_cast<double>(done_ - start_done_) / el : 0;
     const std::size_t seen = std::max(done_, dealt);
     const double eta = rate > 0 ? static_cast<double>(total_ - std::min(seen, total_)) / rate : 0;
-    std::cerr << "\rsweep: " << seen << "/" << total_ << " cases, " << FormatNumber(rate, 3) << " cases/s, ETA "
-              << FormatNumber(eta, 3) << " s, " << failures_ << " failed   " << std::flush;
+    std::cerr << "\rsweep: " << seen << "/" << total_ << " cases, " << FormatNumber(rate, 3)
+              << " cases/s, ETA " << FormatNumber(eta, 3) << " s, " << failures_ << " failed   "
+              << std::flush;
   }
   void End() const {
     if (!quiet_) std::cerr << "\n";
@@ -75,8 +80,8 @@ int CmdSweep(const std::vector<std::string>& args, const std::vector<std::string
   int threads = 0;
   long stop_after = -1;
   std::vector<std::string> files;
-  od.add_options()("out", po::value(&out))("threads", po::value(&threads))("stop-after", po::value(&stop_after))(
-      "file", po::value(&files));
+  od.add_options()("out", po::value(&out))("threads", po::value(&threads))(
+      "stop-after", po::value(&stop_after))("file", po::value(&files));
   po::positional_options_description pos;
   pos.add("file", -1);
   po::variables_map vm;
@@ -92,8 +97,10 @@ int CmdSweep(const std::vector<std::string>& args, const std::vector<std::string
   boost::mpi::communicator world;
   const int rank = mpi ? world.rank() : 0, size = mpi ? world.size() : 1;
 #else
-  if (mpi) throw Error("helmsman sweep: started under mpirun, but this build has no MPI (install libboost-mpi-dev "
-                       "and openmpi-bin: tools/setup does)");
+  if (mpi)
+    throw Error(
+        "helmsman sweep: started under mpirun, but this build has no MPI (install libboost-mpi-dev "
+        "and openmpi-bin: tools/setup does)");
   const int rank = 0, size = 1;
 #endif
   const sweep::Spec spec = sweep::LoadSpec(files[0]);
@@ -105,7 +112,8 @@ int CmdSweep(const std::vector<std::string>& args, const std::vector<std::string
 
   // the journal: rank 0 (or the one process) checks the fingerprint first
   std::unique_ptr<sweep::Journal> journal;
-  const std::string writer = (mpi ? "rank" + std::to_string(rank) : std::string("proc")) + "-" + std::to_string(::getpid());
+  const std::string writer =
+      (mpi ? "rank" + std::to_string(rank) : std::string("proc")) + "-" + std::to_string(::getpid());
   if (rank == 0) journal = std::make_unique<sweep::Journal>(out, spec, writer);
 #ifdef HELMSMAN_WITH_MPI
   if (mpi) world.barrier();
@@ -119,9 +127,9 @@ int CmdSweep(const std::vector<std::string>& args, const std::vector<std::string
   if (mpi) world.barrier();  // every rank has read the same journal before any appends
 #endif
   if (rank == 0 && !quiet)
-    std::cerr << "sweep " << spec.name << ": " << spec.cases.size() << " cases, " << done0.size() << " already done, "
-              << pending.size() << " to run on " << (mpi ? std::to_string(size) + " ranks" : std::to_string(threads) + " threads")
-              << "\n";
+    std::cerr << "sweep " << spec.name << ": " << spec.cases.size() << " cases, " << done0.size()
+              << " already done, " << pending.size() << " to run on "
+              << (mpi ? std::to_string(size) + " ranks" : std::to_string(threads) + " threads") << "\n";
   Progress progress(spec.cases.size(), done0.size(), quiet || rank != 0);
   std::mutex mu;
   std::atomic<long> finished_here{0};
@@ -134,7 +142,8 @@ int CmdSweep(const std::vector<std::string>& args, const std::vector<std::string
   MPI_Win win = MPI_WIN_NULL;
   long* counter = nullptr;
   if (mpi) {
-    MPI_Win_allocate(rank == 0 ? sizeof(long) : 0, sizeof(long), MPI_INFO_NULL, MPI_COMM_WORLD, &counter, &win);
+    MPI_Win_allocate(rank == 0 ? sizeof(long) : 0, sizeof(long), MPI_INFO_NULL, MPI_COMM_WORLD, &counter,
+                     &win);
     if (rank == 0) {
       MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, win);
       *counter = 0;
@@ -188,8 +197,8 @@ int CmdSweep(const std::vector<std::string>& args, const std::vector<std::string
   std::size_t failed = 0;
   for (const auto& [i, r] : done) failed += r.ok ? 0 : 1;
   if (!quiet)
-    std::cout << "sweep " << spec.name << ": " << done.size() << "/" << spec.cases.size() << " cases done, " << failed
-              << " failed; wrote " << out << "/results.csv and " << out << "/summary.json\n";
+    std::cout << "sweep " << spec.name << ": " << done.size() << "/" << spec.cases.size() << " cases done, "
+              << failed << " failed; wrote " << out << "/results.csv and " << out << "/summary.json\n";
   if (done.size() < spec.cases.size()) return 130;  // stopped early (--stop-after): run again to finish
   return 0;
 }

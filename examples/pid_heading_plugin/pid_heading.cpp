@@ -55,7 +55,7 @@ class PidHeading : public helmsman::GuidanceLaw {
     std::vector<SchedulePoint> schedule;  // sorted by t_s; at least one point
     Gains gains;
     double rudder_limit_deg = 30;
-    double time_scale_s = 1;              // seconds per unit T
+    double time_scale_s = 1;  // seconds per unit T
     helmsman::CommandPort rudder{"rudder_deg", "deg"};
   };
   explicit PidHeading(Params p) : p_(std::move(p)) {}
@@ -107,10 +107,14 @@ class PidHeading : public helmsman::GuidanceLaw {
   std::vector<std::string> Tunables() const override { return {"Kp", "Ki_per_s", "Kd_s"}; }
   bool SetTunable(helmsman::RunMemory* mem, const std::string& name, double v) const override {
     auto* m = static_cast<PidMemory*>(mem);
-    if (name == "Kp") m->g.Kp = v;
-    else if (name == "Ki_per_s") m->g.Ki_per_s = v;
-    else if (name == "Kd_s") m->g.Kd_s = v;
-    else return false;
+    if (name == "Kp")
+      m->g.Kp = v;
+    else if (name == "Ki_per_s")
+      m->g.Ki_per_s = v;
+    else if (name == "Kd_s")
+      m->g.Kd_s = v;
+    else
+      return false;
     return true;
   }
 
@@ -163,8 +167,7 @@ std::unique_ptr<helmsman::GuidanceLaw> Make(const helmsman::ConfigNode& c,
 }
 
 void Register(helmsman::Registry& r) {
-  r.Add<helmsman::GuidanceLaw>("pid_heading", &Make,
-                               "PID heading autopilot (out-of-tree example plugin)");
+  r.Add<helmsman::GuidanceLaw>("pid_heading", &Make, "PID heading autopilot (out-of-tree example plugin)");
 }
 
 }  // namespace pid_heading

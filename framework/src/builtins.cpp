@@ -13,10 +13,15 @@ namespace {
 //   {type: command_pulse, vessel: A, command: rudder_deg, value: 5, from_T: 35, to_T: 36}
 class CommandPulse : public Event {
  public:
-  CommandPulse(std::size_t vessel, std::string vname, std::string command, double value,
-               double from, double to, bool add)
-      : vessel_(vessel), vname_(std::move(vname)), command_(std::move(command)), value_(value),
-        from_(from), to_(to), add_(add) {}
+  CommandPulse(std::size_t vessel, std::string vname, std::string command, double value, double from,
+               double to, bool add)
+      : vessel_(vessel),
+        vname_(std::move(vname)),
+        command_(std::move(command)),
+        value_(value),
+        from_(from),
+        to_(to),
+        add_(add) {}
   std::vector<ChannelSpec> CommandsWritten() const override { return {{command_, "", 0}}; }
   void Connect(const ChannelMap& m) override { slot_ = m.Command(command_); }
   void Apply(double T, std::vector<Commands>& cmds) const override {
@@ -26,8 +31,8 @@ class CommandPulse : public Event {
   }
   std::string Describe() const override {
     std::ostringstream os;
-    os << "command_pulse: " << vname_ << "." << command_ << (add_ ? " += " : " = ") << value_
-       << " for " << from_ << " <= T < " << to_;
+    os << "command_pulse: " << vname_ << "." << command_ << (add_ ? " += " : " = ") << value_ << " for "
+       << from_ << " <= T < " << to_;
     return os.str();
   }
 
@@ -42,7 +47,8 @@ class CommandPulse : public Event {
 std::unique_ptr<Event> MakeCommandPulse(const ConfigNode& p, const BuildContext& ctx) {
   // Any command channel of the vessel (checked when the scenario connects the channels).
   const std::string cmd = p.Require<std::string>("command");
-  if (cmd.empty()) p.Child("command").Fail("empty command name", "name a command of the vessel, e.g. rudder_deg");
+  if (cmd.empty())
+    p.Child("command").Fail("empty command name", "name a command of the vessel, e.g. rudder_deg");
   double value = p.Number("value");
   // Times in T (from_T/to_T) or in real seconds (from_s/to_s).
   auto time = [&](const char* kT, const char* ks, double fallback) {
@@ -62,13 +68,12 @@ std::unique_ptr<Event> MakeCommandPulse(const ConfigNode& p, const BuildContext&
   // apart: a pulse shorter than the step could fall between them unseen.
   if (ctx.dt_T > 0 && to - from < ctx.dt_T * (1 - 1e-9)) {
     p.Child(p.Has("to_s") ? "to_s" : "to_T")
-        .Fail("the pulse lasts " + FormatNumber(to - from) + " T, less than the step dt_T = " + FormatNumber(ctx.dt_T) +
-                  ", so it could fall between the integrator's evaluation times",
+        .Fail("the pulse lasts " + FormatNumber(to - from) + " T, less than the step dt_T = " +
+                  FormatNumber(ctx.dt_T) + ", so it could fall between the integrator's evaluation times",
               "use a step no longer than the pulse");
   }
   std::string mode = p.Choice("mode", {"set", "add"}, "set");
-  return std::make_unique<CommandPulse>(ctx.vessel_index, ctx.vessel, cmd, value, from, to,
-                                        mode == "add");
+  return std::make_unique<CommandPulse>(ctx.vessel_index, ctx.vessel, cmd, value, from, to, mode == "add");
 }
 
 }  // namespace

@@ -44,7 +44,8 @@ std::size_t EditDistance(const std::string& a, const std::string& b) {
   for (std::size_t i = 1; i <= x.size(); ++i) {
     for (std::size_t j = 1; j <= y.size(); ++j) {
       d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (x[i - 1] != y[j - 1])});
-      if (i > 1 && j > 1 && x[i - 1] == y[j - 2] && x[i - 2] == y[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      if (i > 1 && j > 1 && x[i - 1] == y[j - 2] && x[i - 2] == y[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   }
   return d[x.size()][y.size()];
@@ -74,29 +75,49 @@ std::string Closest(const std::string& key, const std::vector<std::string>& name
 template <class T>
 const char* TypeName();
 template <>
-const char* TypeName<double>() { return "a number"; }
+const char* TypeName<double>() {
+  return "a number";
+}
 template <>
-const char* TypeName<int>() { return "an integer"; }
+const char* TypeName<int>() {
+  return "an integer";
+}
 template <>
-const char* TypeName<bool>() { return "true or false"; }
+const char* TypeName<bool>() {
+  return "true or false";
+}
 template <>
-const char* TypeName<std::string>() { return "a string"; }
+const char* TypeName<std::string>() {
+  return "a string";
+}
 template <>
-const char* TypeName<unsigned>() { return "a non-negative integer"; }
+const char* TypeName<unsigned>() {
+  return "a non-negative integer";
+}
 
 // The "what is allowed" part of a wrong-type message.
 template <class T>
 const char* TypeHint();
 template <>
-const char* TypeHint<double>() { return "write a decimal number such as 0.04"; }
+const char* TypeHint<double>() {
+  return "write a decimal number such as 0.04";
+}
 template <>
-const char* TypeHint<int>() { return "write an integer such as 5"; }
+const char* TypeHint<int>() {
+  return "write an integer such as 5";
+}
 template <>
-const char* TypeHint<bool>() { return "write true or false"; }
+const char* TypeHint<bool>() {
+  return "write true or false";
+}
 template <>
-const char* TypeHint<std::string>() { return "write a single text value such as A"; }
+const char* TypeHint<std::string>() {
+  return "write a single text value such as A";
+}
 template <>
-const char* TypeHint<unsigned>() { return "write a non-negative integer such as 5"; }
+const char* TypeHint<unsigned>() {
+  return "write a non-negative integer such as 5";
+}
 
 // Keys that appear twice in one map of the tree under `n` (yaml-cpp keeps both and finds
 // the first), in file order.
@@ -115,8 +136,9 @@ void FindDuplicateKeys(const YAML::Node& n, const std::string& file, const std::
     const std::string p = path.empty() ? k : path + "." + k;
     if (it->first.IsScalar() && !first_line.emplace(k, it->first.Mark().line + 1).second) {
       if (++count <= InputLimits::kListedErrors)
-        errors.push_back(MarkText(file, it->first.Mark()) + ": error: " + p + ": duplicate key (first at line " +
-                         std::to_string(first_line[k]) + "); each key may appear once");
+        errors.push_back(MarkText(file, it->first.Mark()) + ": error: " + p +
+                         ": duplicate key (first at line " + std::to_string(first_line[k]) +
+                         "); each key may appear once");
     }
     FindDuplicateKeys(it->second, file, p, errors, count);
   }
@@ -158,14 +180,22 @@ std::size_t FirstInvalidUtf8(const std::string& text) {
     }
     std::size_t len = 0;
     unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
-    if (c >= 0xC2 && c <= 0xDF) len = 2;
-    else if (c == 0xE0) len = 3, lo = 0xA0;
-    else if (c == 0xED) len = 3, hi = 0x9F;
-    else if (c >= 0xE1 && c <= 0xEF) len = 3;
-    else if (c == 0xF0) len = 4, lo = 0x90;
-    else if (c >= 0xF1 && c <= 0xF3) len = 4;
-    else if (c == 0xF4) len = 4, hi = 0x8F;
-    else return i;
+    if (c >= 0xC2 && c <= 0xDF)
+      len = 2;
+    else if (c == 0xE0)
+      len = 3, lo = 0xA0;
+    else if (c == 0xED)
+      len = 3, hi = 0x9F;
+    else if (c >= 0xE1 && c <= 0xEF)
+      len = 3;
+    else if (c == 0xF0)
+      len = 4, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3)
+      len = 4;
+    else if (c == 0xF4)
+      len = 4, hi = 0x8F;
+    else
+      return i;
     if (i + 1 >= n || s[i + 1] < lo || s[i + 1] > hi) return i;
     for (std::size_t k = 2; k < len; ++k)
       if (i + k >= n || (s[i + k] & 0xC0) != 0x80) return i;
@@ -189,24 +219,28 @@ class YamlStructure : public YAML::EventHandler {
  public:
   void OnDocumentStart(const YAML::Mark& mark) override {
     if (++documents_ > 1)
-      throw YamlProblem{mark, "", "a second YAML document starts here",
-                        "a file holds one document: remove this '---' line and what follows, or split the file"};
+      throw YamlProblem{
+          mark, "", "a second YAML document starts here",
+          "a file holds one document: remove this '---' line and what follows, or split the file"};
   }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { Leaf(mark, anchor, nullptr); }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string& value) override {
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string& value) override {
     Leaf(mark, anchor, &value);
   }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     const Anchor* a = anchor < anchors_.size() ? &anchors_[anchor] : nullptr;
     const std::string name = a ? "*" + a->name : std::string("the alias");
     if (!a || !a->closed)
-      throw YamlProblem{mark, Path(), "alias '" + name + "' is inside the node of its own anchor '&" +
-                                          (a ? a->name : std::string("?")) + "' (a cycle)",
+      throw YamlProblem{mark, Path(),
+                        "alias '" + name + "' is inside the node of its own anchor '&" +
+                            (a ? a->name : std::string("?")) + "' (a cycle)",
                         "an alias may only repeat a complete node written before it"};
     if (static_cast<int>(stack_.size()) + a->height > InputLimits::kNestingDepth)
-      throw YamlProblem{mark, Path(), "alias '" + name + "' nests the document deeper than " +
-                                          std::to_string(InputLimits::kNestingDepth) + " levels",
+      throw YamlProblem{mark, Path(),
+                        "alias '" + name + "' nests the document deeper than " +
+                            std::to_string(InputLimits::kNestingDepth) + " levels",
                         "at most " + std::to_string(InputLimits::kNestingDepth) + " nested maps and lists"};
     Count(mark, a->size, "alias '" + name + "'");
     Added(a->size, a->height, nullptr);
@@ -216,7 +250,8 @@ class YamlStructure : public YAML::EventHandler {
     Open(mark, anchor, false);
   }
   void OnSequenceEnd() override { Close(); }
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
     Open(mark, anchor, true);
   }
   void OnMapEnd() override { Close(); }
@@ -225,12 +260,12 @@ class YamlStructure : public YAML::EventHandler {
  private:
   struct Frame {
     bool map = false;
-    bool at_key = true;      // a map: the next node is a key
-    std::string key;         // a map: the last key (the path of its value)
-    std::size_t index = 0;   // a sequence: the index of the next element
+    bool at_key = true;     // a map: the next node is a key
+    std::string key;        // a map: the last key (the path of its value)
+    std::size_t index = 0;  // a sequence: the index of the next element
     YAML::anchor_t anchor = 0;
-    std::size_t size = 1;    // nodes so far, itself included, aliases expanded
-    int height = 1;          // levels of maps and lists, itself included
+    std::size_t size = 1;  // nodes so far, itself included, aliases expanded
+    int height = 1;        // levels of maps and lists, itself included
   };
   struct Anchor {
     std::string name;
@@ -243,8 +278,10 @@ class YamlStructure : public YAML::EventHandler {
   std::string Path() const {
     std::string p;
     for (const Frame& f : stack_) {
-      if (!f.map) p += "[" + std::to_string(f.index) + "]";
-      else p += (p.empty() ? "" : ".") + (f.at_key ? std::string("(a key)") : f.key);
+      if (!f.map)
+        p += "[" + std::to_string(f.index) + "]";
+      else
+        p += (p.empty() ? "" : ".") + (f.at_key ? std::string("(a key)") : f.key);
     }
     return p;
   }
@@ -289,9 +326,10 @@ class YamlStructure : public YAML::EventHandler {
   }
   void Open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
     if (static_cast<int>(stack_.size()) >= InputLimits::kNestingDepth)
-      throw YamlProblem{mark, Path(), "maps and lists are nested deeper than " +
-                                          std::to_string(InputLimits::kNestingDepth) + " levels",
-                        "at most " + std::to_string(InputLimits::kNestingDepth) + " nested maps and lists"};
+      throw YamlProblem{
+          mark, Path(),
+          "maps and lists are nested deeper than " + std::to_string(InputLimits::kNestingDepth) + " levels",
+          "at most " + std::to_string(InputLimits::kNestingDepth) + " nested maps and lists"};
     Count(mark, 1, "");
     Define(anchor, false, 0, 0);
     Frame f;
@@ -327,7 +365,6 @@ void CheckYamlStructure(const std::string& text) {
   }
 }
 
-
 // True if `s` is a decimal number too large for a double (e.g. 1e400).
 bool OverflowsDouble(const std::string& s) {
   errno = 0;
@@ -357,12 +394,15 @@ std::string PathLengthProblem(const std::string& path) {
       start = i + 1;
     }
   }
-  const std::string limits = "at most " + std::to_string(InputLimits::kNameBytes) + " bytes per file or directory name and " +
+  const std::string limits = "at most " + std::to_string(InputLimits::kNameBytes) +
+                             " bytes per file or directory name and " +
                              std::to_string(InputLimits::kPathBytes) + " in all";
   if (longest > InputLimits::kNameBytes)
-    return "the path has a name of " + std::to_string(longest) + " bytes, longer than the file-name limit; " + limits;
+    return "the path has a name of " + std::to_string(longest) + " bytes, longer than the file-name limit; " +
+           limits;
   if (path.size() > InputLimits::kPathBytes)
-    return "the path is " + std::to_string(path.size()) + " bytes long, longer than the path limit; " + limits;
+    return "the path is " + std::to_string(path.size()) + " bytes long, longer than the path limit; " +
+           limits;
   return "";
 }
 
@@ -396,7 +436,8 @@ std::string ReadInputFile(const std::string& path, const std::string& kind, std:
   }
   // Never open anything but a regular file: opening a FIFO blocks until a writer comes.
   if (S_ISDIR(st.st_mode)) fail("is a directory; " + give);
-  if (!S_ISREG(st.st_mode)) fail(std::string("is ") + FileTypeName(st.st_mode) + ", not a regular file; " + give);
+  if (!S_ISREG(st.st_mode))
+    fail(std::string("is ") + FileTypeName(st.st_mode) + ", not a regular file; " + give);
   auto too_big = [&](std::uintmax_t size) {
     fail("the file has " + std::to_string(size) + " bytes, more than the limit for " + a_kind + " (" +
          SizeText(max_bytes) + "); at most " + std::to_string(max_bytes) + " bytes");
@@ -438,14 +479,14 @@ void CheckYamlText(const std::string& text, const std::string& name) {
     }
     char hex[8];
     std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
-    throw ConfigError(name + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: invalid UTF-8 (byte " +
-                      hex + "); save the file as UTF-8 text");
+    throw ConfigError(name + ":" + std::to_string(line) + ":" + std::to_string(col) +
+                      ": error: invalid UTF-8 (byte " + hex + "); save the file as UTF-8 text");
   }
   try {
     CheckYamlStructure(text);
   } catch (const YamlProblem& p) {
-    throw ConfigError(MarkText(name, p.mark) + ": error: " + (p.path.empty() ? "(top level)" : p.path) + ": " + p.what +
-                      "; " + p.allowed);
+    throw ConfigError(MarkText(name, p.mark) + ": error: " + (p.path.empty() ? "(top level)" : p.path) +
+                      ": " + p.what + "; " + p.allowed);
   }
 }
 
@@ -454,8 +495,8 @@ namespace {
 YAML::Node ParseYaml(const std::string& text, const std::string& name) {
   if (text.size() > InputLimits::kYamlBytes)
     throw ConfigError(name + ": error: the text has " + std::to_string(text.size()) +
-                      " bytes, more than the limit for a YAML file (" + SizeText(InputLimits::kYamlBytes) + "); at most " +
-                      std::to_string(InputLimits::kYamlBytes) + " bytes");
+                      " bytes, more than the limit for a YAML file (" + SizeText(InputLimits::kYamlBytes) +
+                      "); at most " + std::to_string(InputLimits::kYamlBytes) + " bytes");
   CheckYamlText(text, name);
   try {
     return YAML::Load(text);
@@ -465,9 +506,9 @@ YAML::Node ParseYaml(const std::string& text, const std::string& name) {
 }
 }  // namespace
 
-ConfigNode ConfigNode::LoadFile(const std::string& path,
-                                const std::vector<std::string>& overrides) {
-  YAML::Node root = ParseYaml(ReadInputFile(path, "YAML file", InputLimits::kYamlBytes, "check the path"), path);
+ConfigNode ConfigNode::LoadFile(const std::string& path, const std::vector<std::string>& overrides) {
+  YAML::Node root =
+      ParseYaml(ReadInputFile(path, "YAML file", InputLimits::kYamlBytes, "check the path"), path);
   RejectDuplicateKeys(root, path);
   for (const auto& o : overrides) ApplyOverride(root, o, path);
   auto shared = std::make_shared<Shared>();
@@ -571,7 +612,9 @@ std::vector<std::string> ConfigNode::Keys() const {
 }
 
 void ConfigNode::FailNotScalar(const std::string& type, const std::string& hint) const {
-  const char* got = node_.IsSequence() ? ", not a list" : node_.IsMap() ? ", not a map" : ", but the value is empty";
+  const char* got = node_.IsSequence() ? ", not a list"
+                    : node_.IsMap()    ? ", not a map"
+                                       : ", but the value is empty";
   Fail("expected " + type + got, hint);
 }
 
@@ -697,8 +740,7 @@ void ConfigNode::Fail(const std::string& what, const std::string& allowed) const
   throw ConfigError(msg);
 }
 
-std::string ConfigNode::UnknownKeyMessage(const std::string& key,
-                                          const YAML::Node& key_node) const {
+std::string ConfigNode::UnknownKeyMessage(const std::string& key, const YAML::Node& key_node) const {
   std::set<std::string> known = shared_ ? shared_->used[path_] : std::set<std::string>{};
   std::string where = OverrideAt(ChildPath(key));
   if (where.empty()) where = MarkText(file_, key_node.Mark());
@@ -754,7 +796,8 @@ void ApplyOverride(YAML::Node root, const std::string& assignment, const std::st
   const std::string path = assignment.substr(0, eq);
   YAML::Node value;
   const std::string text = assignment.substr(eq + 1);
-  if (text.size() > InputLimits::kYamlBytes) bad("the value is longer than " + SizeText(InputLimits::kYamlBytes));
+  if (text.size() > InputLimits::kYamlBytes)
+    bad("the value is longer than " + SizeText(InputLimits::kYamlBytes));
   std::string refused;  // what CheckYamlText says about the value (a cycle, a second document, ...)
   try {
     CheckYamlText(text, "value");

@@ -48,7 +48,8 @@ const TiXmlAttribute* FindAttribute(const TiXmlElement* e, const char* name) {
 }
 
 // "file:line:col: error: <label>.<name>: " at the attribute (at the element if it is absent).
-std::string AttrError(const std::string& file, const TiXmlElement* e, const std::string& label, const char* name) {
+std::string AttrError(const std::string& file, const TiXmlElement* e, const std::string& label,
+                      const char* name) {
   const TiXmlAttribute* a = FindAttribute(e, name);
   return Where(file, a ? static_cast<const TiXmlBase*>(a) : e) + ": error: " + label + "." + name + ": ";
 }
@@ -57,22 +58,27 @@ std::string AttrError(const std::string& file, const TiXmlElement* e, const std:
 double Attr(const std::string& file, const TiXmlElement* e, const char* name, const std::string& label) {
   const char* v = e->Attribute(name);
   if (!v) {
-    throw ConfigError(Where(file, e) + ": error: " + label + ": attribute '" + name + "' is missing; add " + name +
-                      "=\"...\"");
+    throw ConfigError(Where(file, e) + ": error: " + label + ": attribute '" + name + "' is missing; add " +
+                      name + "=\"...\"");
   }
   char* end = nullptr;
   const double d = std::strtod(v, &end);
   if (end == v || *end != '\0' || !std::isfinite(d))
-    throw ConfigError(AttrError(file, e, label, name) + "'" + v + "' is not a finite number; write a decimal number");
+    throw ConfigError(AttrError(file, e, label, name) + "'" + v +
+                      "' is not a finite number; write a decimal number");
   return d;
 }
-double Attr(const std::string& file, const TiXmlElement* e, const char* name) { return Attr(file, e, name, e->ValueStr()); }
+double Attr(const std::string& file, const TiXmlElement* e, const char* name) {
+  return Attr(file, e, name, e->ValueStr());
+}
 
 // A required number > 0.
-double Positive(const std::string& file, const TiXmlElement* e, const char* name, const std::string& allowed) {
+double Positive(const std::string& file, const TiXmlElement* e, const char* name,
+                const std::string& allowed) {
   const double d = Attr(file, e, name);
   if (!(d > 0))
-    throw ConfigError(AttrError(file, e, e->ValueStr(), name) + "value " + e->Attribute(name) + " is not > 0; " + allowed);
+    throw ConfigError(AttrError(file, e, e->ValueStr(), name) + "value " + e->Attribute(name) +
+                      " is not > 0; " + allowed);
   return d;
 }
 
@@ -85,8 +91,10 @@ void CheckRudderLimit(const std::string& file, const TiXmlElement* robot) {
     if (!name || std::strcmp(name, "rudder_joint") != 0) continue;
     const TiXmlElement* limit = j->FirstChildElement("limit");
     if (!limit)
-      throw ConfigError(Where(file, j) + ": error: rudder_joint: no <limit>; add <limit lower=\"...\" upper=\"...\" "
-                        "velocity=\"...\" effort=\"...\"/> with lower < 0 < upper (rad) and 0 < velocity (rad/s)");
+      throw ConfigError(
+          Where(file, j) +
+          ": error: rudder_joint: no <limit>; add <limit lower=\"...\" upper=\"...\" "
+          "velocity=\"...\" effort=\"...\"/> with lower < 0 < upper (rad) and 0 < velocity (rad/s)");
     const std::string label = "rudder_joint.limit";
     const std::string allowed = "allowed: lower < 0 < upper (the stops, rad)";
     const double lower = Attr(file, limit, "lower", label);
@@ -94,13 +102,14 @@ void CheckRudderLimit(const std::string& file, const TiXmlElement* robot) {
     const double velocity = Attr(file, limit, "velocity", label);
     if (!(lower < upper))
       throw ConfigError(Where(file, limit) + ": error: " + label + ": lower " + limit->Attribute("lower") +
-                        " is not below upper " + limit->Attribute("upper") + " (the stops are inverted); " + allowed);
+                        " is not below upper " + limit->Attribute("upper") + " (the stops are inverted); " +
+                        allowed);
     if (!(lower < 0))
-      throw ConfigError(AttrError(file, limit, label, "lower") + "value " + limit->Attribute("lower") + " is not < 0; " +
-                        allowed);
+      throw ConfigError(AttrError(file, limit, label, "lower") + "value " + limit->Attribute("lower") +
+                        " is not < 0; " + allowed);
     if (!(upper > 0))
-      throw ConfigError(AttrError(file, limit, label, "upper") + "value " + limit->Attribute("upper") + " is not > 0; " +
-                        allowed);
+      throw ConfigError(AttrError(file, limit, label, "upper") + "value " + limit->Attribute("upper") +
+                        " is not > 0; " + allowed);
     if (!(velocity > 0))
       throw ConfigError(AttrError(file, limit, label, "velocity") + "value " + limit->Attribute("velocity") +
                         " is not > 0; allowed: 0 < velocity (the maximum rudder rate, rad/s)");
@@ -143,7 +152,10 @@ void CheckXmlText(const std::string& file, const std::string& xml) {
     }
     // comments, CDATA, processing instructions, <!DOCTYPE ...> and end tags
     if (starts(i, "<!") || starts(i, "<?") || starts(i, "</")) {
-      const char* end = starts(i, "<!--") ? "-->" : starts(i, "<![CDATA[") ? "]]>" : starts(i, "<?") ? "?>" : ">";
+      const char* end = starts(i, "<!--")        ? "-->"
+                        : starts(i, "<![CDATA[") ? "]]>"
+                        : starts(i, "<?")        ? "?>"
+                                                 : ">";
       if (starts(i, "</")) --depth;
       const std::size_t e = xml.find(end, i + 2);
       if (e == std::string::npos) return;  // unterminated: TinyXML's error
@@ -155,9 +167,10 @@ void CheckXmlText(const std::string& file, const std::string& xml) {
     const std::size_t ne = name_end(i + 1);
     const std::string element = xml.substr(i + 1, ne - i - 1);
     if (++depth > InputLimits::kNestingDepth)
-      throw ConfigError(WhereAt(file, xml, tag) + ": error: " + element + ": elements are nested deeper than " +
-                        std::to_string(InputLimits::kNestingDepth) + " levels; at most " +
-                        std::to_string(InputLimits::kNestingDepth) + " nested elements");
+      throw ConfigError(WhereAt(file, xml, tag) + ": error: " + element +
+                        ": elements are nested deeper than " + std::to_string(InputLimits::kNestingDepth) +
+                        " levels; at most " + std::to_string(InputLimits::kNestingDepth) +
+                        " nested elements");
     i = ne;
     for (;;) {
       while (i < n && space(xml[i])) ++i;
@@ -186,7 +199,8 @@ void CheckXmlText(const std::string& file, const std::string& xml) {
         continue;
       }
       throw ConfigError(WhereAt(file, xml, i < n ? i : an) + ": error: " + element + "." + attr +
-                        ": the attribute value is not in quotes; write " + attr + "=\"...\" (XML attribute values "
+                        ": the attribute value is not in quotes; write " + attr +
+                        "=\"...\" (XML attribute values "
                         "are quoted)");
     }
   }
@@ -216,19 +230,23 @@ HullGeometry LoadHullGeometry(const std::string& path) {
   doc.SetTabSize(1);
   doc.Parse(xml.c_str());
   if (doc.ErrorId() == TiXmlBase::TIXML_ERROR_DOCUMENT_EMPTY)
-    throw ConfigError(path + ":1:1: error: XML: the file is empty; a URDF has one <robot name=\"...\"> root element");
+    throw ConfigError(
+        path + ":1:1: error: XML: the file is empty; a URDF has one <robot name=\"...\"> root element");
   if (doc.Error()) {
     std::string where = path;
-    if (doc.ErrorRow() > 0) where += ":" + std::to_string(doc.ErrorRow()) + ":" + std::to_string(doc.ErrorCol());
+    if (doc.ErrorRow() > 0)
+      where += ":" + std::to_string(doc.ErrorRow()) + ":" + std::to_string(doc.ErrorCol());
     std::string desc = doc.ErrorDesc();
     while (!desc.empty() && (desc.back() == '.' || desc.back() == ' ')) desc.pop_back();
-    throw ConfigError(where + ": error: XML: " + desc + "; write well-formed XML (every element closed, "
+    throw ConfigError(where + ": error: XML: " + desc +
+                      "; write well-formed XML (every element closed, "
                       "attribute values quoted)");
   }
   const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (!robot) {
     const TiXmlElement* root = doc.RootElement();
-    throw ConfigError((root ? Where(path, root) : path) + ": error: " + (root ? root->ValueStr() : std::string("(document)")) +
+    throw ConfigError((root ? Where(path, root) : path) +
+                      ": error: " + (root ? root->ValueStr() : std::string("(document)")) +
                       ": no <robot> element; a URDF has one <robot name=\"...\"> root element");
   }
   CheckRudderLimit(path, robot);
@@ -242,15 +260,17 @@ HullGeometry LoadHullGeometry(const std::string& path) {
     model = urdf::parseURDF(xml);
     console_bridge::restorePreviousOutputHandler();
     if (!model) {
-      throw ConfigError(Where(path, robot) + ": error: robot: URDF is not valid: " +
-                        (handler.messages.empty() ? std::string("urdfdom gave no reason") : handler.messages) +
-                        "; see the URDF specification (links, joints, <limit effort velocity>)");
+      throw ConfigError(
+          Where(path, robot) + ": error: robot: URDF is not valid: " +
+          (handler.messages.empty() ? std::string("urdfdom gave no reason") : handler.messages) +
+          "; see the URDF specification (links, joints, <limit effort velocity>)");
     }
   }
   g.robot_name = model->getName();
   auto base = model->getLink("base_link");
   if (!base)
-    throw ConfigError(Where(path, robot) + ": error: robot: URDF has no link 'base_link'; the hull frame must be named base_link");
+    throw ConfigError(Where(path, robot) +
+                      ": error: robot: URDF has no link 'base_link'; the hull frame must be named base_link");
   if (base->inertial) g.mass_kg = base->inertial->mass;
   for (const auto& kv : model->joints_) {
     const auto& j = kv.second;
@@ -261,7 +281,9 @@ HullGeometry LoadHullGeometry(const std::string& path) {
     }
     if (j->name == "rudder_joint") {
       // CheckRudderLimit has checked the <limit> element's values.
-      if (!j->limits) throw ConfigError(path + ": error: rudder_joint: no <limit>; add <limit lower upper velocity effort>");
+      if (!j->limits)
+        throw ConfigError(path +
+                          ": error: rudder_joint: no <limit>; add <limit lower upper velocity effort>");
       g.has_rudder = true;
       g.rudder_lower_rad = j->limits->lower;
       g.rudder_upper_rad = j->limits->upper;
@@ -273,7 +295,8 @@ HullGeometry LoadHullGeometry(const std::string& path) {
   // 3. Extension elements, with positions.
   const TiXmlElement* part = robot->FirstChildElement("helmsman:particulars");
   if (!part) {
-    throw ConfigError(Where(path, robot) + ": error: robot: <helmsman:particulars> is missing; add <helmsman:particulars "
+    throw ConfigError(Where(path, robot) +
+                      ": error: robot: <helmsman:particulars> is missing; add <helmsman:particulars "
                       "length_ft=... beam_ft=... draft_ft=... displacement_lt=... block_coefficient=.../>");
   }
   g.length_ft = Positive(path, part, "length_ft", "allowed: a length in feet > 0");
@@ -282,16 +305,20 @@ HullGeometry LoadHullGeometry(const std::string& path) {
   g.displacement_lt = Attr(path, part, "displacement_lt");
   g.block_coefficient = Attr(path, part, "block_coefficient");
   if (const TiXmlElement* rs = robot->FirstChildElement("helmsman:rudder_servo")) {
-    g.rudder_error_limit_deg = Positive(path, rs, "error_limit_deg", "allowed: a maximum error input in degrees > 0");
+    g.rudder_error_limit_deg =
+        Positive(path, rs, "error_limit_deg", "allowed: a maximum error input in degrees > 0");
     if (rs->Attribute("max_rate_deg_s")) {
       const double rate = Attr(path, rs, "max_rate_deg_s");
       const std::string at = AttrError(path, rs, rs->ValueStr(), "max_rate_deg_s");
       if (!g.has_rudder)
-        throw ConfigError(at + FormatNumber(rate, 10) + " deg/s has no rudder_joint <limit velocity> to agree with (the URDF has "
-                          "no joint 'rudder_joint' on base_link); add the rudder_joint or drop the attribute");
+        throw ConfigError(
+            at + FormatNumber(rate, 10) +
+            " deg/s has no rudder_joint <limit velocity> to agree with (the URDF has "
+            "no joint 'rudder_joint' on base_link); add the rudder_joint or drop the attribute");
       const double joint = g.rudder_max_rate_rad_s * kRadToDeg;
       if (std::fabs(rate - joint) > 1e-6 * std::max(1.0, joint))
-        throw ConfigError(at + FormatNumber(rate, 10) + " deg/s disagrees with rudder_joint <limit velocity> (" + FormatNumber(joint, 10) +
+        throw ConfigError(at + FormatNumber(rate, 10) +
+                          " deg/s disagrees with rudder_joint <limit velocity> (" + FormatNumber(joint, 10) +
                           " deg/s); make them equal or drop the attribute");
     }
   }

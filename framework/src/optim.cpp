@@ -13,7 +13,8 @@ double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 std::string Coord(const OptimProblem& p, std::size_t i) {
-  return i < p.names.size() && !p.names[i].empty() ? "'" + p.names[i] + "'" : "coordinate " + std::to_string(i);
+  return i < p.names.size() && !p.names[i].empty() ? "'" + p.names[i] + "'"
+                                                   : "coordinate " + std::to_string(i);
 }
 }  // namespace
 
@@ -46,8 +47,9 @@ void EvaluationCounter::Evaluate(const std::vector<std::vector<double>>& x, std:
   f.assign(x.size(), 0.0);
   if (x.empty()) return;
   p_.evaluate(x, f);
-  if (f.size() != x.size()) throw InternalError("evaluator returned " + std::to_string(f.size()) +
-                                                " costs for " + std::to_string(x.size()) + " points");
+  if (f.size() != x.size())
+    throw InternalError("evaluator returned " + std::to_string(f.size()) + " costs for " +
+                        std::to_string(x.size()) + " points");
   for (std::size_t i = 0; i < x.size(); ++i) {
     ++progress_.evaluations;
     // NaN never becomes the best.

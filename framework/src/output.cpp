@@ -22,9 +22,7 @@
 
 namespace helmsman {
 namespace {
-std::string TmpName(const std::string& path) {
-  return path + ".tmp." + std::to_string(::getpid());
-}
+std::string TmpName(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
 
 // Temporary files being written, for the signal handler: fixed slots whose state is atomic
 // (free -> claimed while the path is copied -> ready), so the handler reads them without
@@ -76,15 +74,16 @@ void OutputDir::Create() {
   namespace fs = boost::filesystem;
   const fs::path target = fs::absolute(path_);
   if (fs::exists(target) && !fs::is_directory(target))
-    throw ConfigError(path_ + ": error: output directory: the path exists and is not a directory; "
+    throw ConfigError(path_ +
+                      ": error: output directory: the path exists and is not a directory; "
                       "give a new or an existing directory");
   std::vector<fs::path> missing;
   for (fs::path p = target; !p.empty() && !fs::exists(p); p = p.parent_path()) missing.push_back(p);
   for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
     boost::system::error_code ec;
     if (!fs::create_directory(*it, ec) && ec)
-      throw ConfigError(path_ + ": error: output directory: cannot create " + it->string() + " (" + ec.message() +
-                        "); give a writable directory");
+      throw ConfigError(path_ + ": error: output directory: cannot create " + it->string() + " (" +
+                        ec.message() + "); give a writable directory");
     created_.push_back(it->string());
   }
 }
@@ -116,9 +115,7 @@ void WriteFileAtomic(const std::string& path, const std::string& text) {
   }
 }
 
-char* FormatShortest(char* out, double v) {
-  return std::to_chars(out, out + 32, v).ptr;
-}
+char* FormatShortest(char* out, double v) { return std::to_chars(out, out + 32, v).ptr; }
 
 // The formatting thread of CsvRecorder: blocks of rows arrive in order through `full`, are
 // formatted into `text` and written in pieces of about 1 MiB; emptied blocks go back
@@ -312,10 +309,18 @@ std::string JsonEscape(const std::string& s) {
   std::ostringstream o;
   for (char c : s) {
     switch (c) {
-      case '"': o << "\\\""; break;
-      case '\\': o << "\\\\"; break;
-      case '\n': o << "\\n"; break;
-      case '\t': o << "\\t"; break;
+      case '"':
+        o << "\\\"";
+        break;
+      case '\\':
+        o << "\\\\";
+        break;
+      case '\n':
+        o << "\\n";
+        break;
+      case '\t':
+        o << "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           o << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c);

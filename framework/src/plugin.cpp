@@ -41,7 +41,8 @@ std::string ElfProblem(const std::string& path) {
   const std::string too_long = PathLengthProblem(path);
   if (!too_long.empty()) return too_long;
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) return std::string("cannot access the file (") + std::strerror(errno) + ")";
+  if (::stat(path.c_str(), &st) != 0)
+    return std::string("cannot access the file (") + std::strerror(errno) + ")";
   if (!S_ISREG(st.st_mode)) return std::string("it is ") + FileTypeName(st.st_mode) + ", not a regular file";
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return std::string("cannot open the file (") + std::strerror(errno) + ")";
@@ -61,11 +62,12 @@ std::string ElfProblem(const std::string& path) {
     }
     return true;
   };
-  const std::string truncated = ", past the end of the file (" + std::to_string(size) + " bytes): the file is truncated";
+  const std::string truncated =
+      ", past the end of the file (" + std::to_string(size) + " bytes): the file is truncated";
   ElfW(Ehdr) eh;
   if (size < sizeof eh)
-    return "the file has " + std::to_string(size) + " bytes, fewer than an ELF header (" + std::to_string(sizeof eh) +
-           "): it is truncated or not a library";
+    return "the file has " + std::to_string(size) + " bytes, fewer than an ELF header (" +
+           std::to_string(sizeof eh) + "): it is truncated or not a library";
   if (!read_at(&eh, sizeof eh, 0)) return "cannot read the ELF header";
   if (std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0) return "not an ELF file (no ELF magic number)";
   const unsigned char own_class = sizeof(void*) == 8 ? ELFCLASS64 : ELFCLASS32;
@@ -78,8 +80,10 @@ std::string ElfProblem(const std::string& path) {
   const unsigned char own_data = ELFDATA2MSB;
 #endif
   if (eh.e_ident[EI_DATA] != own_data) return "an ELF file of the other byte order";
-  if (eh.e_type != ET_DYN) return "an ELF file that is not a shared library (e_type " + std::to_string(eh.e_type) + ")";
-  if (eh.e_phnum == 0 || eh.e_phentsize != sizeof(ElfW(Phdr))) return "an ELF file without valid program headers";
+  if (eh.e_type != ET_DYN)
+    return "an ELF file that is not a shared library (e_type " + std::to_string(eh.e_type) + ")";
+  if (eh.e_phnum == 0 || eh.e_phentsize != sizeof(ElfW(Phdr)))
+    return "an ELF file without valid program headers";
   const std::uint64_t ph_bytes = std::uint64_t{eh.e_phnum} * eh.e_phentsize;
   if (!Within(eh.e_phoff, ph_bytes, size))
     return "its program headers end at byte " + std::to_string(eh.e_phoff + ph_bytes) + truncated;
@@ -93,8 +97,8 @@ std::string ElfProblem(const std::string& path) {
   for (std::size_t i = 0; i < ph.size(); ++i) {
     if (ph[i].p_filesz == 0) continue;
     if (!Within(ph[i].p_offset, ph[i].p_filesz, size))
-      return "its segment " + std::to_string(i) + " ends at byte " + std::to_string(ph[i].p_offset + ph[i].p_filesz) +
-             truncated;
+      return "its segment " + std::to_string(i) + " ends at byte " +
+             std::to_string(ph[i].p_offset + ph[i].p_filesz) + truncated;
   }
   return "";
 }
@@ -104,8 +108,8 @@ std::string ElfProblem(const std::string& path) {
 // ---------------------------------------------------------------------------------------
 // Registry
 
-void Registry::AddEntry(const std::string& iface, const std::string& type,
-                        const std::string& summary, std::shared_ptr<void> f) {
+void Registry::AddEntry(const std::string& iface, const std::string& type, const std::string& summary,
+                        std::shared_ptr<void> f) {
   auto key = std::make_pair(iface, type);
   auto it = index_.find(key);
   if (it != index_.end()) {
@@ -161,7 +165,8 @@ PluginHost::~PluginHost() = default;
 
 void PluginHost::LoadLibrary(const std::string& path) {
   const std::string bad = ElfProblem(path);
-  if (!bad.empty()) throw PluginError(path + ": cannot load library: " + bad +
+  if (!bad.empty())
+    throw PluginError(path + ": cannot load library: " + bad +
                       "; check that it was built for this Helmsman (rebuild or reinstall it)");
   boost::dll::shared_library lib;
   try {
@@ -173,11 +178,13 @@ void PluginHost::LoadLibrary(const std::string& path) {
     const std::string tag = "dlerror system message: ";
     const auto a = why.find(tag);
     const auto b = why.rfind(')');
-    if (a != std::string::npos && b != std::string::npos && b > a) why = why.substr(a + tag.size(), b - a - tag.size());
+    if (a != std::string::npos && b != std::string::npos && b > a)
+      why = why.substr(a + tag.size(), b - a - tag.size());
     throw PluginError(path + ": cannot load library: " + why + "; check that it was built for this Helmsman");
   }
   if (!lib.has("helmsman_plugin_manifest")) {
-    throw PluginError(path + ": not a Helmsman plugin: no 'helmsman_plugin_manifest' symbol; "
+    throw PluginError(path +
+                      ": not a Helmsman plugin: no 'helmsman_plugin_manifest' symbol; "
                       "define one with HELMSMAN_PLUGIN(name, version, register_fn)");
   }
   auto get = lib.get<const PluginManifest*()>("helmsman_plugin_manifest");
@@ -189,9 +196,8 @@ void PluginHost::LoadLibrary(const std::string& path) {
                       "; rebuild the plugin");
   }
   if (m->registry_size != sizeof(Registry)) {
-    throw PluginError(path + ": plugin saw sizeof(Registry) = " +
-                      std::to_string(m->registry_size) + ", framework has " +
-                      std::to_string(sizeof(Registry)) + "; rebuild the plugin");
+    throw PluginError(path + ": plugin saw sizeof(Registry) = " + std::to_string(m->registry_size) +
+                      ", framework has " + std::to_string(sizeof(Registry)) + "; rebuild the plugin");
   }
   const std::string fp = m->build_fingerprint ? m->build_fingerprint : "";
   if (fp != HELMSMAN_BUILD_FINGERPRINT) {
@@ -211,8 +217,8 @@ void PluginHost::LoadLibrary(const std::string& path) {
     throw PluginError(path + ": registration failed: " + e.what());
   }
   registry_.SetCurrentLibrary("built-in");
-  infos_.push_back({path, m->library_name ? m->library_name : "?",
-                    m->library_version ? m->library_version : "?"});
+  infos_.push_back(
+      {path, m->library_name ? m->library_name : "?", m->library_version ? m->library_version : "?"});
   impl_->libs.push_back(std::move(lib));
 }
 
@@ -222,7 +228,8 @@ void PluginHost::LoadDirectory(const std::string& dir) {
   if (!too_long.empty()) throw PluginError(dir + ": plugin directory: " + too_long);
   boost::system::error_code ec;
   if (!fs::is_directory(dir, ec)) {
-    throw PluginError(dir + ": plugin directory does not exist; build the plugins first "
+    throw PluginError(dir +
+                      ": plugin directory does not exist; build the plugins first "
                       "(tools/setup) or pass an existing --plugin-dir");
   }
   std::vector<std::string> files;
@@ -239,7 +246,8 @@ void PluginHost::LoadDirectory(const std::string& dir) {
       continue;
     }
     if (!S_ISREG(st.st_mode)) {
-      warnings_.push_back(p.string() + ": skipped: it is " + FileTypeName(st.st_mode) + ", not a regular file");
+      warnings_.push_back(p.string() + ": skipped: it is " + FileTypeName(st.st_mode) +
+                          ", not a regular file");
       continue;
     }
     files.push_back(p.string());
@@ -274,8 +282,9 @@ std::string FindPluginData(const ConfigNode& n, const std::string& key, const st
   // libhelmsman.so sits in <prefix>/<libdir>; HELMSMAN_LIB_TO_DATA is the relative path
   // from there to <prefix>/share/helmsman (set by framework/CMakeLists.txt, so that a
   // multiarch libdir such as lib/x86_64-linux-gnu works too).
-  const fs::path inst = (boost::dll::this_line_location().parent_path() / HELMSMAN_LIB_TO_DATA / plugin_name /
-                         file_name).lexically_normal();
+  const fs::path inst =
+      (boost::dll::this_line_location().parent_path() / HELMSMAN_LIB_TO_DATA / plugin_name / file_name)
+          .lexically_normal();
   if (fs::exists(inst)) return inst.string();
   n.Fail("cannot find the data file '" + file_name + "' (looked in " + src.parent_path().string() + " and " +
              inst.parent_path().string() + ")",

@@ -44,7 +44,8 @@ struct ScenarioLoader {
     double length_ft, speed_kt, time_scale_s;
     if (si) {
       for (const char* k : {"length_ft", "speed_kt"})
-        if (norm.Has(k)) norm.Child(k).Fail("give the reference length and speed in SI or in feet and knots", "not both");
+        if (norm.Has(k))
+          norm.Child(k).Fail("give the reference length and speed in SI or in feet and knots", "not both");
       const double L = norm.Number("length_m", 1e-6, INFINITY), U = norm.Number("speed_m_s", 1e-6, INFINITY);
       length_ft = L * kFtPerM;
       speed_kt = U / kMpsPerKt;
@@ -52,9 +53,10 @@ struct ScenarioLoader {
       if (norm.Has("time_scale_s")) {
         const double given = norm.Number("time_scale_s", 1e-9, INFINITY);
         if (std::fabs(given - time_scale_s) > 1e-6 * time_scale_s)
-          norm.Child("time_scale_s").Fail("time_scale_s " + FormatNumber(given, 10) + " differs from L/u1 = " +
-                                              FormatNumber(time_scale_s, 10) + " s",
-                                          "omit it (it follows from length_m and speed_m_s) or make them agree");
+          norm.Child("time_scale_s")
+              .Fail("time_scale_s " + FormatNumber(given, 10) +
+                        " differs from L/u1 = " + FormatNumber(time_scale_s, 10) + " s",
+                    "omit it (it follows from length_m and speed_m_s) or make them agree");
       }
     } else {
       length_ft = norm.Number("length_ft", 1e-6, INFINITY);
@@ -66,7 +68,8 @@ struct ScenarioLoader {
       geometry = LoadHullGeometry(h.Path("geometry"));
       if (std::fabs(geometry.length_ft - length_ft) > 1e-9 * length_ft) {
         norm.Child(si ? "length_m" : "length_ft")
-            .Fail("the length " + std::to_string(length_ft) + " ft differs from the URDF's helmsman:particulars length_ft " +
+            .Fail("the length " + std::to_string(length_ft) +
+                      " ft differs from the URDF's helmsman:particulars length_ft " +
                       std::to_string(geometry.length_ft),
                   "make them equal");
       }
@@ -181,18 +184,22 @@ struct ScenarioLoader {
   static void CheckScenarioName(const ConfigNode& n) {
     const std::string name = n.As<std::string>();
     std::string what;
-    if (name.empty()) what = "the scenario name is empty";
-    else if (name == "." || name == "..") what = "'" + name + "' is not a scenario name";
+    if (name.empty())
+      what = "the scenario name is empty";
+    else if (name == "." || name == "..")
+      what = "'" + name + "' is not a scenario name";
     else if (name.find_first_of("/\\") != std::string::npos)
       what = "scenario name '" + name + "' contains '" + name[name.find_first_of("/\\")] + "'";
     if (!what.empty())
-      n.Fail(what, "the name is the default output directory out/<name>: give a name that is not '.' or '..' "
-                   "and has no '/' or '\\'");
+      n.Fail(what,
+             "the name is the default output directory out/<name>: give a name that is not '.' or '..' "
+             "and has no '/' or '\\'");
     // out/<name> must be a valid path: one file-name component (InputLimits::kNameBytes).
     if (name.size() > InputLimits::kNameBytes)
-      n.Fail("the scenario name has " + std::to_string(name.size()) + " bytes, longer than the file-name limit",
-             "the name is the default output directory out/<name>: at most " +
-                 std::to_string(InputLimits::kNameBytes) + " bytes");
+      n.Fail(
+          "the scenario name has " + std::to_string(name.size()) + " bytes, longer than the file-name limit",
+          "the name is the default output directory out/<name>: at most " +
+              std::to_string(InputLimits::kNameBytes) + " bytes");
   }
 
   // Vessel names prefix the columns of the CSV output (A.x_L) and the state names.
@@ -205,7 +212,9 @@ struct ScenarioLoader {
     if (!name.empty()) {
       const char c = name[bad];
       what = "vessel name '" + name + "' contains " +
-             (c == ' ' ? "a space" : c > ' ' && c <= '~' ? "'" + std::string(1, c) + "'" : "a control or non-ASCII character");
+             (c == ' '              ? "a space"
+              : c > ' ' && c <= '~' ? "'" + std::string(1, c) + "'"
+                                    : "a control or non-ASCII character");
     }
     n.Fail(what, "use letters, digits, '_' and '-' only (the name prefixes the CSV columns, e.g. A.x_L)");
   }
@@ -241,7 +250,8 @@ struct ScenarioLoader {
       s.vessels_[i].name = vnodes[i].Require<std::string>("name");
       for (std::size_t j = 0; j < i; ++j)
         if (s.vessels_[j].name == s.vessels_[i].name)
-          vnodes[i].Child("name").Fail("duplicate vessel name '" + s.vessels_[i].name + "'", "names must be unique");
+          vnodes[i].Child("name").Fail("duplicate vessel name '" + s.vessels_[i].name + "'",
+                                       "names must be unique");
       LoadVessel(vnodes[i], i);
     }
     // The scenario's common base is the first vessel's length and time scale L/u1: every
@@ -275,13 +285,15 @@ struct ScenarioLoader {
       const std::string what = "the run would take " + FormatNumber(steps, 4) + " steps (" +
                                TimeAsWritten(t, "t_end_T", "t_end_s", ic.t_end_T) + " / " +
                                TimeAsWritten(t, "dt_T", "dt_s", ic.dt_T) + ")";
-      const std::string allowed = "at most " + FormatNumber(max_steps, 15) +
-                                  " steps are allowed: use a larger step or a shorter run, or raise time.max_steps";
+      const std::string allowed =
+          "at most " + FormatNumber(max_steps, 15) +
+          " steps are allowed: use a larger step or a shorter run, or raise time.max_steps";
       t.Child(t.Has("t_end_s") ? "t_end_s" : "t_end_T").Fail(what, allowed);
     }
     // One step must fit into the run (a longer one would end the run past t_end).
     if (ic.dt_T > ic.t_end_T) {
-      const std::string what = "the step " + TimeAsWritten(t, "dt_T", "dt_s", ic.dt_T) + " is longer than the run, " +
+      const std::string what = "the step " + TimeAsWritten(t, "dt_T", "dt_s", ic.dt_T) +
+                               " is longer than the run, " +
                                TimeAsWritten(t, "t_end_T", "t_end_s", ic.t_end_T);
       const std::string allowed = "use a step no longer than t_end_T";
       if (t.Has("dt_T") || t.Has("dt_s")) t.Child(t.Has("dt_s") ? "dt_s" : "dt_T").Fail(what, allowed);
@@ -311,7 +323,8 @@ struct ScenarioLoader {
       for (const auto& pr : pairs) {
         InteractionSlot slot;
         slot.type = type;
-        slot.id = pairs.size() > 1 ? id + "." + s.vessels_[pr.first].name + "-" + s.vessels_[pr.second].name : id;
+        slot.id =
+            pairs.size() > 1 ? id + "." + s.vessels_[pr.first].name + "-" + s.vessels_[pr.second].name : id;
         slot.a = pr.first;
         slot.b = pr.second;
         slot.per_step = per_step;
@@ -325,15 +338,17 @@ struct ScenarioLoader {
       slot.type = gn.Require<std::string>("type");
       slot.id = IdOf(gn, slot.type);
       slot.vessel = VesselRef(gn, "vessel");
-      if (gn.Has("period_T") && gn.Has("period_s")) gn.Child("period_s").Fail("give period_T or period_s", "not both");
+      if (gn.Has("period_T") && gn.Has("period_s"))
+        gn.Child("period_s").Fail("give period_T or period_s", "not both");
       slot.period_T = gn.Has("period_s") ? gn.Number("period_s", 1e-12, INFINITY) / s.time_scale_s_
                                          : gn.Number("period_T", ic.dt_T, 1e-12, INFINITY);
       double n = slot.period_T / ic.dt_T;
       slot.period_steps = static_cast<int>(std::lround(n));
       if (slot.period_steps < 1 || std::fabs(n - slot.period_steps) > 1e-9 * n)
-        gn.Child("period_T").Fail("sample period is not a whole number of integration steps (dt_T = " +
-                                      std::to_string(ic.dt_T) + ")",
-                                  "use a multiple of dt_T");
+        gn.Child("period_T")
+            .Fail("sample period is not a whole number of integration steps (dt_T = " +
+                      std::to_string(ic.dt_T) + ")",
+                  "use a multiple of dt_T");
       BuildContext gctx = Ctx(&s.vessels_[slot.vessel], slot.vessel);
       gctx.sensor_channels = s.vessels_[slot.vessel].channels;  // every sensor is loaded by now
       slot.model = reg.Get<GuidanceLaw>(slot.type, gn.Child("type"))(gn, gctx);
@@ -354,7 +369,8 @@ struct ScenarioLoader {
     if (root.Has("collision_warning"))
       root.Child("collision_warning")
           .Fail("'collision_warning' is now a monitor plugin",
-                "write monitors: [{type: collision_warning, ady_L: ..., adx_L: ...}] (plugins/monitor_collision)");
+                "write monitors: [{type: collision_warning, ady_L: ..., adx_L: ...}] "
+                "(plugins/monitor_collision)");
     // monitors: per-step checks that record events
     for (const auto& mn : root.OptionalChild("monitors").Items()) {
       MonitorSlot slot;
@@ -385,7 +401,8 @@ struct ScenarioLoader {
     // vessel (a hull's roll angle phi_rad, an actuator's steering_machine.delta_deg, ...).
     for (std::size_t i = 0; i < vnodes.size(); ++i) {
       ConfigNode is = vnodes[i].OptionalChild("initial_states");
-      if (!is.IsNull() && !is.IsMap()) is.Fail("must be a map of state names to values", "e.g. {phi_rad: 0.05}");
+      if (!is.IsNull() && !is.IsMap())
+        is.Fail("must be a map of state names to values", "e.g. {phi_rad: 0.05}");
       const std::string prefix = s.vessels_[i].name + ".";
       for (const auto& key : is.Keys()) {
         std::size_t k = s.state_names_.size();
@@ -396,7 +413,8 @@ struct ScenarioLoader {
           if (s.state_names_[j] == prefix + key) k = j;
         }
         if (k == s.state_names_.size())
-          is.Child(key).Fail("vessel '" + s.vessels_[i].name + "' has no state '" + key + "'", "its states: " + known);
+          is.Child(key).Fail("vessel '" + s.vessels_[i].name + "' has no state '" + key + "'",
+                             "its states: " + known);
         s.initial_state_[k] = is.Number(key);
       }
     }
@@ -437,9 +455,10 @@ struct ScenarioLoader {
       for (const auto& c : specs) {
         const std::size_t k = add_signal(c);
         if (!L.signal_writer[k].empty())
-          node.Child("type").Fail("signal '" + c.name + "' of " + where_v + " is written by both " + L.signal_writer[k] +
-                                      " and " + who,
-                                  "one writer per signal: give one of them another output name, or remove one");
+          node.Child("type").Fail(
+              "signal '" + c.name + "' of " + where_v + " is written by both " + L.signal_writer[k] +
+                  " and " + who,
+              "one writer per signal: give one of them another output name, or remove one");
         L.signal_writer[k] = who;
         L.signals[k].initial = c.initial;
         L.signals[k].unit = c.unit;
@@ -461,15 +480,16 @@ struct ScenarioLoader {
               "list the writer before the reader under 'actuators:'");
         if (c.required)
           nodes[vi].actuators[a].Child("type").Fail(
-              who + " reads signal '" + c.name + "' [" + c.unit + "], which no component of " + where_v + " writes",
+              who + " reads signal '" + c.name + "' [" + c.unit + "], which no component of " + where_v +
+                  " writes",
               "add the actuator that writes it before this one; signals written now: " + WrittenSignals(L));
         add_signal(c);
       }
       write(slot.model->SignalsWritten(), who, nodes[vi].actuators[a]);
     }
     for (std::size_t f = 0; f < v.forces.size(); ++f)
-      write(v.forces[f].model->SignalsWritten(), "force model '" + v.forces[f].id + "' (" + v.forces[f].type + ")",
-            nodes[vi].forces[f]);
+      write(v.forces[f].model->SignalsWritten(),
+            "force model '" + v.forces[f].id + "' (" + v.forces[f].type + ")", nodes[vi].forces[f]);
     // the hull's reads
     for (const auto& c : v.hull->SignalsRead()) {
       const std::size_t k = L.SignalIndex(c.name);
@@ -499,18 +519,23 @@ struct ScenarioLoader {
       }
     }
     if (!v.approach_command.empty() && L.CommandIndex(v.approach_command) == std::string::npos)
-      nodes[vi].hull_root.Child("equipment").Child("approach_command").Child("name").Fail(
-          "no component of " + where_v + " reads a command '" + v.approach_command + "'",
-          "commands read on " + v.name + ": " + Names(L.commands));
+      nodes[vi]
+          .hull_root.Child("equipment")
+          .Child("approach_command")
+          .Child("name")
+          .Fail("no component of " + where_v + " reads a command '" + v.approach_command + "'",
+                "commands read on " + v.name + ": " + Names(L.commands));
     std::vector<char> written(L.commands.size(), 0);
-    auto check_written = [&](const std::vector<ChannelSpec>& specs, const std::string& who, const ConfigNode& node) {
+    auto check_written = [&](const std::vector<ChannelSpec>& specs, const std::string& who,
+                             const ConfigNode& node) {
       for (const auto& c : specs) {
         const std::size_t k = L.CommandIndex(c.name);
         if (k == std::string::npos)
-          node.Child("type").Fail(who + " writes command '" + c.name + "'" + (c.unit.empty() ? "" : " [" + c.unit + "]") +
-                                      ", which no component of " + where_v + " reads",
-                                  "commands read on " + v.name + ": " + Names(L.commands) +
-                                      " (name one of them in its parameters, or add the actuator that reads it)");
+          node.Child("type").Fail(
+              who + " writes command '" + c.name + "'" + (c.unit.empty() ? "" : " [" + c.unit + "]") +
+                  ", which no component of " + where_v + " reads",
+              "commands read on " + v.name + ": " + Names(L.commands) +
+                  " (name one of them in its parameters, or add the actuator that reads it)");
         written[k] = 1;
       }
     };
@@ -520,12 +545,14 @@ struct ScenarioLoader {
                       guidance_nodes[g]);
     for (std::size_t e = 0; e < s.events_.size(); ++e)
       if (s.events_[e].vessel == vi)
-        check_written(s.events_[e].model->CommandsWritten(), "event '" + s.events_[e].type + "'", event_nodes[e]);
+        check_written(s.events_[e].model->CommandsWritten(), "event '" + s.events_[e].type + "'",
+                      event_nodes[e]);
     // initial values
     v.initial_commands.v.clear();
     for (const auto& c : L.commands) v.initial_commands.v.push_back(c.initial);
     ConfigNode cmd = vn.OptionalChild("commands");
-    if (!cmd.IsNull() && !cmd.IsMap()) cmd.Fail("must be a map of command names to values", "e.g. {rudder_deg: 0}");
+    if (!cmd.IsNull() && !cmd.IsMap())
+      cmd.Fail("must be a map of command names to values", "e.g. {rudder_deg: 0}");
     for (const auto& key : cmd.Keys()) {
       const std::size_t k = L.CommandIndex(key);
       if (k == std::string::npos)
@@ -536,8 +563,8 @@ struct ScenarioLoader {
     }
     for (std::size_t k = 0; k < L.commands.size(); ++k)
       if (L.commands[k].required && !written[k])
-        vn.Fail("command '" + L.commands[k].name + "' [" + L.commands[k].unit + "] read by " + L.command_readers[k] +
-                    " is set by nothing",
+        vn.Fail("command '" + L.commands[k].name + "' [" + L.commands[k].unit + "] read by " +
+                    L.command_readers[k] + " is set by nothing",
                 "give it a value under 'commands:' or add a guidance law or event that writes it");
   }
 
@@ -563,8 +590,12 @@ struct ScenarioLoader {
         if (c.name == name) return L_.SignalIndex(name);
       throw InternalError(who_ + " asked for signal '" + name + "', which it did not declare");
     }
-    bool HasCommand(const std::string& name) const override { return L_.CommandIndex(name) != std::string::npos; }
-    bool HasSignal(const std::string& name) const override { return L_.SignalIndex(name) != std::string::npos; }
+    bool HasCommand(const std::string& name) const override {
+      return L_.CommandIndex(name) != std::string::npos;
+    }
+    bool HasSignal(const std::string& name) const override {
+      return L_.SignalIndex(name) != std::string::npos;
+    }
 
    private:
     const ChannelLayout& L_;
@@ -611,7 +642,8 @@ std::unique_ptr<Scenario> Scenario::Load(const std::string& path, PluginHost& ho
   for (const auto& p : root.OptionalChild("plugins").Items()) {
     boost::filesystem::path lp(p.As<std::string>());
     if (lp.is_relative()) lp = boost::filesystem::path(root.Dir()) / lp;
-    if (!boost::filesystem::exists(lp)) p.Fail("plugin library '" + lp.string() + "' does not exist", "check the path");
+    if (!boost::filesystem::exists(lp))
+      p.Fail("plugin library '" + lp.string() + "' does not exist", "check the path");
     bool loaded = false;
     for (const auto& info : host.libraries()) loaded = loaded || info.path == lp.lexically_normal().string();
     if (!loaded) host.LoadLibrary(lp.lexically_normal().string());
@@ -639,9 +671,7 @@ std::size_t Scenario::VesselIndex(const std::string& name) const {
   return std::string::npos;
 }
 
-std::unique_ptr<ScenarioData> Scenario::AllocateData() const {
-  return std::make_unique<ScenarioData>(*this);
-}
+std::unique_ptr<ScenarioData> Scenario::AllocateData() const { return std::make_unique<ScenarioData>(*this); }
 
 // ---------------------------------------------------------------------------------------
 // Run data and the derivative evaluation
@@ -671,7 +701,7 @@ std::unique_ptr<ScenarioData> Scenario::AllocateData() const {
 struct HELMSMAN_HIDDEN ScenarioData::Plan {
   struct Act {
     const Actuator* model;
-    std::size_t x;     // offset of its states
+    std::size_t x;  // offset of its states
     RunMemory* memory;
   };
   struct Force {
@@ -680,7 +710,7 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   };
   struct Ves {
     const Hull* hull;
-    std::size_t x;                    // offset of the hull states
+    std::size_t x;  // offset of the hull states
     std::size_t hull_states;
     const VesselSignals* defaults;
     const std::vector<std::size_t>* written;  // the signals some component writes
@@ -689,9 +719,9 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
     Kinematics* k_before_forces;
     const Commands* held;
     Commands* cmd;
-    std::size_t a0, a1, f0, f1;        // its ranges in acts and forces
-    bool scaled;                       // the hull's own L and T differ from the scenario's
-    double pos_scale, rate_scale;      // time_ratio * length_ratio, time_ratio * 1.0
+    std::size_t a0, a1, f0, f1;    // its ranges in acts and forces
+    bool scaled;                   // the hull's own L and T differ from the scenario's
+    double pos_scale, rate_scale;  // time_ratio * length_ratio, time_ratio * 1.0
   };
   struct Inter {
     const InteractionModel* model;
@@ -763,8 +793,12 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
     for (const Inter& in : inters) {
       if (in.per_stage) *in.held = in.model->Calc(Tn, VesselInfo{in.ha, *in.ka}, VesselInfo{in.hb, *in.kb});
       const PairForces& f = *in.held;
-      in.sa->X += f.Xa; in.sa->Y += f.Ya; in.sa->N += f.Na;
-      in.sb->X += f.Xb; in.sb->Y += f.Yb; in.sb->N += f.Nb;
+      in.sa->X += f.Xa;
+      in.sa->Y += f.Ya;
+      in.sa->N += f.Na;
+      in.sb->X += f.Xb;
+      in.sb->Y += f.Yb;
+      in.sb->N += f.Nb;
     }
   }
   // Hull and actuator derivatives from the current outputs.
@@ -803,7 +837,8 @@ inline bool SameCommands(const Commands& a, const Commands& b) {
 //     algebraically, e.g. the thesis's CDOT2 = SPDCTR(ADX, U01, U02));
 //  4. force models (their kin.u excludes the speed offsets they add), effective speed;
 //  5. interaction forces (held per step, or evaluated now).
-HELMSMAN_HOT_INLINE void ScenarioData::Plan::Evaluate(ScenarioData& d, double Tn, const std::vector<double>& xs) const {
+HELMSMAN_HOT_INLINE void ScenarioData::Plan::Evaluate(ScenarioData& d, double Tn,
+                                                      const std::vector<double>& xs) const {
   CopyHeld();
   if (!continuous) {
     // Events see only T and the commands, and the first actuator pass would be recomputed
@@ -879,10 +914,12 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s), plan_(new Plan) {
     pv.cmd = &cmd[i];
     pv.a0 = p.acts.size();
     for (std::size_t a = 0; a < v.actuators.size(); ++a)
-      p.acts.push_back({v.actuators[a].model.get(), v.actuators[a].states.offset, actuator_memory[i][a].get()});
+      p.acts.push_back(
+          {v.actuators[a].model.get(), v.actuators[a].states.offset, actuator_memory[i][a].get()});
     pv.a1 = p.acts.size();
     pv.f0 = p.forces.size();
-    for (std::size_t f = 0; f < v.forces.size(); ++f) p.forces.push_back({v.forces[f].model.get(), force_memory[i][f].get()});
+    for (std::size_t f = 0; f < v.forces.size(); ++f)
+      p.forces.push_back({v.forces[f].model.get(), force_memory[i][f].get()});
     pv.f1 = p.forces.size();
     pv.scaled = v.time_ratio != 1.0 || v.length_ratio != 1.0;
     pv.pos_scale = v.time_ratio * v.length_ratio;
@@ -894,8 +931,9 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s), plan_(new Plan) {
   const auto& ins = s.interactions();
   for (std::size_t j = 0; j < ins.size(); ++j) {
     const auto& in = ins[j];
-    p.inters.push_back({in.model.get(), s.vessels()[in.a].hull.get(), s.vessels()[in.b].hull.get(), &kin[in.a],
-                        &kin[in.b], &signals[in.a], &signals[in.b], &held_interaction[j], !in.per_step});
+    p.inters.push_back({in.model.get(), s.vessels()[in.a].hull.get(), s.vessels()[in.b].hull.get(),
+                        &kin[in.a], &kin[in.b], &signals[in.a], &signals[in.b], &held_interaction[j],
+                        !in.per_step});
   }
   p.continuous = s.has_continuous_guidance();
 }
@@ -904,7 +942,9 @@ void ScenarioData::ActuatorOutputs(double Tn, const std::vector<double>& xs) {
   plan_->ActuatorPass(Tn, xs.data());
 }
 
-void ScenarioData::EvaluateOutputs(double Tn, const std::vector<double>& xs) { plan_->Evaluate(*this, Tn, xs); }
+void ScenarioData::EvaluateOutputs(double Tn, const std::vector<double>& xs) {
+  plan_->Evaluate(*this, Tn, xs);
+}
 
 void ScenarioData::Measure() { Measure(RefreshWorld(T)); }
 
@@ -975,7 +1015,8 @@ void ScenarioData::SetTunable(const std::string& path, double v) {
     for (std::size_t i = 0; i < gs.size(); ++i)
       if (gs[i].id == sel) idx = i;
   }
-  if (idx >= gs.size()) fail("no guidance law '" + sel + "' (the scenario has " + std::to_string(gs.size()) + ")");
+  if (idx >= gs.size())
+    fail("no guidance law '" + sel + "' (the scenario has " + std::to_string(gs.size()) + ")");
   if (!std::isfinite(v)) fail("value is not finite");
   if (!gs[idx].model->SetTunable(guidance_memory[idx].get(), name, v))
     fail("guidance law '" + gs[idx].id + "' (type " + gs[idx].type + ") has no tunable '" + name + "'");

@@ -56,7 +56,8 @@ HELMSMAN_SCALAR_LOOPS void StepRk4(F& f, double T, double h, std::vector<double>
   f(T + (1.0 / 2.0) * h, w.t, w.k3, false);
   for (std::size_t i = 0; i < n; ++i) t[i] = 1.0 * x[i] + a_zero * k1[i] + a_zero * k2[i] + a_one * k3[i];
   f(T + 1.0 * h, w.t, w.k4, false);
-  for (std::size_t i = 0; i < n; ++i) x[i] = 1.0 * x[i] + b16 * k1[i] + b13 * k2[i] + b13 * k3[i] + b16 * k4[i];
+  for (std::size_t i = 0; i < n; ++i)
+    x[i] = 1.0 * x[i] + b16 * k1[i] + b13 * k2[i] + b13 * k3[i] + b16 * k4[i];
 }
 
 // Runge-Kutta-Gill exactly as the thesis's RKLDEQ (seed lines 3930-4160), including its
@@ -119,10 +120,18 @@ Scheme ParseScheme(const std::string& name) {
 template <class F>
 void StepWith(Scheme s, F& f, double T, double h, std::vector<double>& x, StepWork& w) {
   switch (s) {
-    case Scheme::kRk4: StepRk4(f, T, h, x, w); return;
-    case Scheme::kGill: StepGill(f, T, h, x, w); return;
-    case Scheme::kTrapz: StepTrapz(f, T, h, x, w); return;
-    case Scheme::kEuler: StepEuler(f, T, h, x, w); return;
+    case Scheme::kRk4:
+      StepRk4(f, T, h, x, w);
+      return;
+    case Scheme::kGill:
+      StepGill(f, T, h, x, w);
+      return;
+    case Scheme::kTrapz:
+      StepTrapz(f, T, h, x, w);
+      return;
+    case Scheme::kEuler:
+      StepEuler(f, T, h, x, w);
+      return;
   }
 }
 
@@ -191,10 +200,10 @@ namespace {
 // component writes (its RecordColumns() builds strings, so it is not asked per row).
 struct RecordPlan {
   std::size_t width = 0;
-  std::vector<std::size_t> hull;                 // [vessel]
+  std::vector<std::size_t> hull;                   // [vessel]
   std::vector<std::vector<std::size_t>> actuator;  // [vessel][actuator]
   std::vector<std::vector<std::size_t>> force;     // [vessel][force]
-  std::vector<std::size_t> guidance;             // [law]
+  std::vector<std::size_t> guidance;               // [law]
 
   RecordPlan(const Scenario& s, std::size_t columns) : width(columns) {
     for (const auto& v : s.vessels()) {
@@ -230,7 +239,8 @@ void RecordRow(const Scenario& s, ScenarioData& d, const RecordPlan& plan, std::
     *o++ = k.u;
     *o++ = k.v;
     *o++ = k.r;
-    if (std::size_t n = plan.hull[i]) v.hull->Record(d.x.data() + v.hull_states.offset, d.signals[i], span(n));
+    if (std::size_t n = plan.hull[i])
+      v.hull->Record(d.x.data() + v.hull_states.offset, d.signals[i], span(n));
     *o++ = k.u * v.hull->speed_kt();
     for (double c : d.cmd[i].v) *o++ = c;
     for (std::size_t sk : v.recorded_signals) *o++ = d.signals[i].v[sk];
@@ -244,7 +254,8 @@ void RecordRow(const Scenario& s, ScenarioData& d, const RecordPlan& plan, std::
       }
     }
     for (std::size_t f = 0; f < v.forces.size(); ++f)
-      if (std::size_t n = plan.force[i][f]) v.forces[f].model->Record(d.T, k, d.force_memory[i][f].get(), span(n));
+      if (std::size_t n = plan.force[i][f])
+        v.forces[f].model->Record(d.T, k, d.force_memory[i][f].get(), span(n));
     for (double m : d.measurements[i]) *o++ = m;
   }
   const auto& ins = s.interactions();
@@ -330,8 +341,10 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
   const double blowup = std::min(ic.blowup_limit, std::numeric_limits<double>::max());
   bool valid = false;
   auto deriv = [&d, &valid](double T, const std::vector<double>& x, std::vector<double>& dx, bool first) {
-    if (first && valid) d.DerivativesFromOutputs(T, x, dx);
-    else d.Derivatives(T, x, dx);
+    if (first && valid)
+      d.DerivativesFromOutputs(T, x, dx);
+    else
+      d.Derivatives(T, x, dx);
   };
   StepWork work;
   RunResult res;
@@ -358,7 +371,8 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
         d.Measure();
         if (!ms.empty()) {
           const WorldView& w = d.RefreshWorld(d.T);
-          for (std::size_t m = 0; m < ms.size(); ++m) ms[m].model->Check(w, d.monitor_memory[m].get(), res.events);
+          for (std::size_t m = 0; m < ms.size(); ++m)
+            ms[m].model->Check(w, d.monitor_memory[m].get(), res.events);
         }
         bool sampled = false, changed = false;
         for (std::size_t g = 0; g < gs.size(); ++g) {

@@ -20,8 +20,16 @@ Vector10 ToVector(const State& s) {
 
 State FromVector(const Vector10& x) {
   State s;
-  s.u = x(0); s.v = x(1); s.r = x(2); s.x = x(3); s.y = x(4);
-  s.psi = x(5); s.p = x(6); s.phi = x(7); s.delta = x(8); s.n = x(9);
+  s.u = x(0);
+  s.v = x(1);
+  s.r = x(2);
+  s.x = x(3);
+  s.y = x(4);
+  s.psi = x(5);
+  s.p = x(6);
+  s.phi = x(7);
+  s.delta = x(8);
+  s.n = x(9);
   return s;
 }
 
@@ -67,8 +75,7 @@ Terms ComputeTerms(const Params& P, const State& s, const Input& in) {
   if (std::abs(delta_c) >= delta_max * pi / 180) delta_c = sign(delta_c) * delta_max * pi / 180;
 
   double delta_dot = delta_c - delta;
-  if (std::abs(delta_dot) >= Ddelta_max * pi / 180)
-    delta_dot = sign(delta_dot) * Ddelta_max * pi / 180;
+  if (std::abs(delta_dot) >= Ddelta_max * pi / 180) delta_dot = sign(delta_dot) * Ddelta_max * pi / 180;
 
   // % Shaft velocity saturation and dynamics  (from here on n and n_c are in rev/s)
   n_c = n_c * U / L;
@@ -85,49 +92,69 @@ Terms ComputeTerms(const Params& P, const State& s, const Input& in) {
 
   // % Calculation of state derivatives
   const double vR = P.ga * v + P.cRr * r + P.cRrrr * r * r * r + P.cRrrv * r * r * v;
-  const double uP =
-      u * ((1 - P.wp) + P.tau * ((v + P.xp * r) * (v + P.xp * r) + P.cpv * v + P.cpr * r));
+  const double uP = u * ((1 - P.wp) + P.tau * ((v + P.xp * r) * (v + P.xp * r) + P.cpv * v + P.cpr * r));
   const double J = uP * U / (n * P.D);
   const double KT = P.KT0 + P.KT1 * J;  // 0.527 - 0.455*J
   const double uR = uP * P.epsilon * std::sqrt(1 + 8 * P.kk * KT / (pi * J * J));
   const double alphaR = delta + std::atan(vR / uR);
-  const double FN = -((P.CN_num * P.Delta) / (P.Delta + P.CN_den)) * (P.AR / (L * L)) *
-                    (uR * uR + vR * vR) * std::sin(alphaR);
+  const double FN = -((P.CN_num * P.Delta) / (P.Delta + P.CN_den)) * (P.AR / (L * L)) * (uR * uR + vR * vR) *
+                    std::sin(alphaR);
   const double D4 = P.D * P.D * P.D * P.D;
   const double T = 2 * rho * D4 / (U * U * L * L * rho) * KT * n * std::abs(n);
 
   // % Forces and moments
   const double cd = std::cos(delta), sd = std::sin(delta);
-  const double X = P.Xuu * u * u + (1 - P.t) * T + P.Xvr * v * r + P.Xvv * v * v +
-                   P.Xrr * r * r + P.Xphiphi * phi * phi + P.cRX * FN * sd +
-                   (P.m + P.my) * v * r;
+  const double X = P.Xuu * u * u + (1 - P.t) * T + P.Xvr * v * r + P.Xvv * v * v + P.Xrr * r * r +
+                   P.Xphiphi * phi * phi + P.cRX * FN * sd + (P.m + P.my) * v * r;
 
-  const double Y = P.Yv * v + P.Yr * r + P.Yp * p + P.Yphi * phi + P.Yvvv * v * v * v +
-                   P.Yrrr * r * r * r + P.Yvvr * v * v * r + P.Yvrr * v * r * r +
-                   P.Yvvphi * v * v * phi + P.Yvphiphi * v * phi * phi +
-                   P.Yrrphi * r * r * phi + P.Yrphiphi * r * phi * phi +
+  const double Y = P.Yv * v + P.Yr * r + P.Yp * p + P.Yphi * phi + P.Yvvv * v * v * v + P.Yrrr * r * r * r +
+                   P.Yvvr * v * v * r + P.Yvrr * v * r * r + P.Yvvphi * v * v * phi +
+                   P.Yvphiphi * v * phi * phi + P.Yrrphi * r * r * phi + P.Yrphiphi * r * phi * phi +
                    (1 + P.aH) * FN * cd - (P.m + P.mx) * u * r;
 
-  const double K = P.Kv * v + P.Kr * r + P.Kp * p + P.Kphi * phi + P.Kvvv * v * v * v +
-                   P.Krrr * r * r * r + P.Kvvr * v * v * r + P.Kvrr * v * r * r +
-                   P.Kvvphi * v * v * phi + P.Kvphiphi * v * phi * phi +
-                   P.Krrphi * r * r * phi + P.Krphiphi * r * phi * phi -
+  const double K = P.Kv * v + P.Kr * r + P.Kp * p + P.Kphi * phi + P.Kvvv * v * v * v + P.Krrr * r * r * r +
+                   P.Kvvr * v * v * r + P.Kvrr * v * r * r + P.Kvvphi * v * v * phi +
+                   P.Kvphiphi * v * phi * phi + P.Krrphi * r * r * phi + P.Krphiphi * r * phi * phi -
                    (1 + P.aH) * P.zR * FN * cd + P.mx * P.lx * u * r - W * GM * phi;
 
-  const double N = P.Nv * v + P.Nr * r + P.Np * p + P.Nphi * phi + P.Nvvv * v * v * v +
-                   P.Nrrr * r * r * r + P.Nvvr * v * v * r + P.Nvrr * v * r * r +
-                   P.Nvvphi * v * v * phi + P.Nvphiphi * v * phi * phi +
-                   P.Nrrphi * r * r * phi + P.Nrphiphi * r * phi * phi +
+  const double N = P.Nv * v + P.Nr * r + P.Np * p + P.Nphi * phi + P.Nvvv * v * v * v + P.Nrrr * r * r * r +
+                   P.Nvvr * v * v * r + P.Nvrr * v * r * r + P.Nvvphi * v * v * phi +
+                   P.Nvphiphi * v * phi * phi + P.Nrrphi * r * r * phi + P.Nrphiphi * r * phi * phi +
                    (P.xR + P.aH * P.xH) * FN * cd;
 
   const double detM = m22 * m33 * m44 - m32 * m32 * m44 - m42 * m42 * m33;
 
-  o.U = U; o.u = u; o.v = v; o.r = r; o.p = p;
-  o.n_rps = n; o.n_c_rps = n_c; o.delta_c = delta_c; o.delta_dot = delta_dot;
-  o.Tm = Tm; o.n_dot = n_dot; o.W = W;
-  o.vR = vR; o.uP = uP; o.J = J; o.KT = KT; o.uR = uR; o.alphaR = alphaR; o.FN = FN; o.T = T;
-  o.X = X; o.Y = Y; o.K = K; o.N = N;
-  o.m11 = m11; o.m22 = m22; o.m32 = m32; o.m42 = m42; o.m33 = m33; o.m44 = m44; o.detM = detM;
+  o.U = U;
+  o.u = u;
+  o.v = v;
+  o.r = r;
+  o.p = p;
+  o.n_rps = n;
+  o.n_c_rps = n_c;
+  o.delta_c = delta_c;
+  o.delta_dot = delta_dot;
+  o.Tm = Tm;
+  o.n_dot = n_dot;
+  o.W = W;
+  o.vR = vR;
+  o.uP = uP;
+  o.J = J;
+  o.KT = KT;
+  o.uR = uR;
+  o.alphaR = alphaR;
+  o.FN = FN;
+  o.T = T;
+  o.X = X;
+  o.Y = Y;
+  o.K = K;
+  o.N = N;
+  o.m11 = m11;
+  o.m22 = m22;
+  o.m32 = m32;
+  o.m42 = m42;
+  o.m33 = m33;
+  o.m44 = m44;
+  o.detM = detM;
   return o;
 }
 
@@ -143,16 +170,12 @@ Vector10 Derivatives(const Params& P, const State& s, const Input& in) {
   // The sway-roll-yaw rows are the closed-form solution of
   // [m22 m32 m42; m32 m33 0; m42 0 m44] [v' p' r']_dot = [Y K N].
   Vector10 xdot;
-  xdot << X * (U * U / L) / m11,
-      -((-m33 * m44 * Y + m32 * m44 * K + m42 * m33 * N) / detM) * (U * U / L),
+  xdot << X * (U * U / L) / m11, -((-m33 * m44 * Y + m32 * m44 * K + m42 * m33 * N) / detM) * (U * U / L),
       ((-m42 * m33 * Y + m32 * m42 * K + N * m22 * m33 - N * m32 * m32) / detM) * (U * U / (L * L)),
       (std::cos(psi) * u - std::sin(psi) * std::cos(phi) * v) * U,
-      (std::sin(psi) * u + std::cos(psi) * std::cos(phi) * v) * U,
-      std::cos(phi) * r * (U / L),
+      (std::sin(psi) * u + std::cos(psi) * std::cos(phi) * v) * U, std::cos(phi) * r * (U / L),
       ((-m32 * m44 * Y + K * m22 * m44 - K * m42 * m42 + m32 * m42 * N) / detM) * (U * U / (L * L)),
-      p * (U / L),
-      o.delta_dot,
-      o.n_dot;
+      p * (U / L), o.delta_dot, o.n_dot;
   return xdot;
 }
 

@@ -28,52 +28,98 @@ struct Field {
 
 // Every coefficient of the hull file, by section (hulls/container_4dof/container_4dof.yaml).
 const Field kFields[] = {
-    {"dimensions", "L", &Params::L},        {"dimensions", "B", &Params::B},
-    {"dimensions", "dF", &Params::dF},      {"dimensions", "dA", &Params::dA},
-    {"dimensions", "d", &Params::d},        {"dimensions", "nabla", &Params::nabla},
-    {"dimensions", "KM", &Params::KM},      {"dimensions", "KB", &Params::KB},
-    {"dimensions", "GM", &Params::GM_m},    {"dimensions", "g", &Params::g},
-    {"dimensions", "rho", &Params::rho},    {"mass", "m", &Params::m},
-    {"mass", "mx", &Params::mx},            {"mass", "my", &Params::my},
-    {"mass", "Ix", &Params::Ix},            {"mass", "Jx", &Params::Jx},
-    {"mass", "Iz", &Params::Iz},            {"mass", "Jz", &Params::Jz},
-    {"mass", "alphay", &Params::alphay},    {"mass", "lx", &Params::lx},
-    {"mass", "ly", &Params::ly},            {"mass", "xG", &Params::xG},
-    {"surge", "Xuu", &Params::Xuu},         {"surge", "Xvr", &Params::Xvr},
-    {"surge", "Xrr", &Params::Xrr},         {"surge", "Xphiphi", &Params::Xphiphi},
-    {"surge", "Xvv", &Params::Xvv},         {"sway", "Yv", &Params::Yv},
-    {"sway", "Yr", &Params::Yr},            {"sway", "Yp", &Params::Yp},
-    {"sway", "Yphi", &Params::Yphi},        {"sway", "Yvvv", &Params::Yvvv},
-    {"sway", "Yrrr", &Params::Yrrr},        {"sway", "Yvvr", &Params::Yvvr},
-    {"sway", "Yvrr", &Params::Yvrr},        {"sway", "Yvvphi", &Params::Yvvphi},
-    {"sway", "Yvphiphi", &Params::Yvphiphi}, {"sway", "Yrrphi", &Params::Yrrphi},
-    {"sway", "Yrphiphi", &Params::Yrphiphi}, {"roll", "Kv", &Params::Kv},
-    {"roll", "Kr", &Params::Kr},            {"roll", "Kp", &Params::Kp},
-    {"roll", "Kphi", &Params::Kphi},        {"roll", "Kvvv", &Params::Kvvv},
-    {"roll", "Krrr", &Params::Krrr},        {"roll", "Kvvr", &Params::Kvvr},
-    {"roll", "Kvrr", &Params::Kvrr},        {"roll", "Kvvphi", &Params::Kvvphi},
-    {"roll", "Kvphiphi", &Params::Kvphiphi}, {"roll", "Krrphi", &Params::Krrphi},
-    {"roll", "Krphiphi", &Params::Krphiphi}, {"yaw", "Nv", &Params::Nv},
-    {"yaw", "Nr", &Params::Nr},             {"yaw", "Np", &Params::Np},
-    {"yaw", "Nphi", &Params::Nphi},         {"yaw", "Nvvv", &Params::Nvvv},
-    {"yaw", "Nrrr", &Params::Nrrr},         {"yaw", "Nvvr", &Params::Nvvr},
-    {"yaw", "Nvrr", &Params::Nvrr},         {"yaw", "Nvvphi", &Params::Nvvphi},
-    {"yaw", "Nvphiphi", &Params::Nvphiphi}, {"yaw", "Nrrphi", &Params::Nrrphi},
-    {"yaw", "Nrphiphi", &Params::Nrphiphi}, {"propeller", "D", &Params::D},
-    {"propeller", "t", &Params::t},         {"propeller", "wp", &Params::wp},
-    {"propeller", "tau", &Params::tau},     {"propeller", "xp", &Params::xp},
-    {"propeller", "cpv", &Params::cpv},     {"propeller", "cpr", &Params::cpr},
-    {"propeller", "KT0", &Params::KT0},     {"propeller", "KT1", &Params::KT1},
-    {"rudder", "AR", &Params::AR},          {"rudder", "Delta", &Params::Delta},
-    {"rudder", "CN_num", &Params::CN_num},  {"rudder", "CN_den", &Params::CN_den},
-    {"rudder", "kk", &Params::kk},          {"rudder", "epsilon", &Params::epsilon},
-    {"rudder", "ga", &Params::ga},          {"rudder", "cRr", &Params::cRr},
-    {"rudder", "cRrrr", &Params::cRrrr},    {"rudder", "cRrrv", &Params::cRrrv},
-    {"rudder", "cRX", &Params::cRX},        {"rudder", "aH", &Params::aH},
-    {"rudder", "xR", &Params::xR},          {"rudder", "xH", &Params::xH},
-    {"rudder", "zR", &Params::zR},          {"shaft", "max_rpm", &Params::n_max},
-    {"shaft", "Tm_coeff", &Params::Tm_coeff}, {"shaft", "Tm_n_switch", &Params::Tm_n_switch},
-    {"shaft", "Tm_low", &Params::Tm_low},   {"steering", "stops_deg", &Params::delta_max},
+    {"dimensions", "L", &Params::L},
+    {"dimensions", "B", &Params::B},
+    {"dimensions", "dF", &Params::dF},
+    {"dimensions", "dA", &Params::dA},
+    {"dimensions", "d", &Params::d},
+    {"dimensions", "nabla", &Params::nabla},
+    {"dimensions", "KM", &Params::KM},
+    {"dimensions", "KB", &Params::KB},
+    {"dimensions", "GM", &Params::GM_m},
+    {"dimensions", "g", &Params::g},
+    {"dimensions", "rho", &Params::rho},
+    {"mass", "m", &Params::m},
+    {"mass", "mx", &Params::mx},
+    {"mass", "my", &Params::my},
+    {"mass", "Ix", &Params::Ix},
+    {"mass", "Jx", &Params::Jx},
+    {"mass", "Iz", &Params::Iz},
+    {"mass", "Jz", &Params::Jz},
+    {"mass", "alphay", &Params::alphay},
+    {"mass", "lx", &Params::lx},
+    {"mass", "ly", &Params::ly},
+    {"mass", "xG", &Params::xG},
+    {"surge", "Xuu", &Params::Xuu},
+    {"surge", "Xvr", &Params::Xvr},
+    {"surge", "Xrr", &Params::Xrr},
+    {"surge", "Xphiphi", &Params::Xphiphi},
+    {"surge", "Xvv", &Params::Xvv},
+    {"sway", "Yv", &Params::Yv},
+    {"sway", "Yr", &Params::Yr},
+    {"sway", "Yp", &Params::Yp},
+    {"sway", "Yphi", &Params::Yphi},
+    {"sway", "Yvvv", &Params::Yvvv},
+    {"sway", "Yrrr", &Params::Yrrr},
+    {"sway", "Yvvr", &Params::Yvvr},
+    {"sway", "Yvrr", &Params::Yvrr},
+    {"sway", "Yvvphi", &Params::Yvvphi},
+    {"sway", "Yvphiphi", &Params::Yvphiphi},
+    {"sway", "Yrrphi", &Params::Yrrphi},
+    {"sway", "Yrphiphi", &Params::Yrphiphi},
+    {"roll", "Kv", &Params::Kv},
+    {"roll", "Kr", &Params::Kr},
+    {"roll", "Kp", &Params::Kp},
+    {"roll", "Kphi", &Params::Kphi},
+    {"roll", "Kvvv", &Params::Kvvv},
+    {"roll", "Krrr", &Params::Krrr},
+    {"roll", "Kvvr", &Params::Kvvr},
+    {"roll", "Kvrr", &Params::Kvrr},
+    {"roll", "Kvvphi", &Params::Kvvphi},
+    {"roll", "Kvphiphi", &Params::Kvphiphi},
+    {"roll", "Krrphi", &Params::Krrphi},
+    {"roll", "Krphiphi", &Params::Krphiphi},
+    {"yaw", "Nv", &Params::Nv},
+    {"yaw", "Nr", &Params::Nr},
+    {"yaw", "Np", &Params::Np},
+    {"yaw", "Nphi", &Params::Nphi},
+    {"yaw", "Nvvv", &Params::Nvvv},
+    {"yaw", "Nrrr", &Params::Nrrr},
+    {"yaw", "Nvvr", &Params::Nvvr},
+    {"yaw", "Nvrr", &Params::Nvrr},
+    {"yaw", "Nvvphi", &Params::Nvvphi},
+    {"yaw", "Nvphiphi", &Params::Nvphiphi},
+    {"yaw", "Nrrphi", &Params::Nrrphi},
+    {"yaw", "Nrphiphi", &Params::Nrphiphi},
+    {"propeller", "D", &Params::D},
+    {"propeller", "t", &Params::t},
+    {"propeller", "wp", &Params::wp},
+    {"propeller", "tau", &Params::tau},
+    {"propeller", "xp", &Params::xp},
+    {"propeller", "cpv", &Params::cpv},
+    {"propeller", "cpr", &Params::cpr},
+    {"propeller", "KT0", &Params::KT0},
+    {"propeller", "KT1", &Params::KT1},
+    {"rudder", "AR", &Params::AR},
+    {"rudder", "Delta", &Params::Delta},
+    {"rudder", "CN_num", &Params::CN_num},
+    {"rudder", "CN_den", &Params::CN_den},
+    {"rudder", "kk", &Params::kk},
+    {"rudder", "epsilon", &Params::epsilon},
+    {"rudder", "ga", &Params::ga},
+    {"rudder", "cRr", &Params::cRr},
+    {"rudder", "cRrrr", &Params::cRrrr},
+    {"rudder", "cRrrv", &Params::cRrrv},
+    {"rudder", "cRX", &Params::cRX},
+    {"rudder", "aH", &Params::aH},
+    {"rudder", "xR", &Params::xR},
+    {"rudder", "xH", &Params::xH},
+    {"rudder", "zR", &Params::zR},
+    {"shaft", "max_rpm", &Params::n_max},
+    {"shaft", "Tm_coeff", &Params::Tm_coeff},
+    {"shaft", "Tm_n_switch", &Params::Tm_n_switch},
+    {"shaft", "Tm_low", &Params::Tm_low},
+    {"steering", "stops_deg", &Params::delta_max},
     {"steering", "rate_deg_s", &Params::Ddelta_max},
 };
 
@@ -81,7 +127,7 @@ Params ReadParams(const ConfigNode& d) {
   Params p;
   for (const Field& f : kFields) p.*(f.member) = d.Child(f.section).Number(f.key);
   d.Child("steering").Number("time_constant_s", 1.0, 1e-9, 1e6);  // read by steering_machine
-  ConfigNode c = d.OptionalChild("conventions");  // documentation, as the file states it
+  ConfigNode c = d.OptionalChild("conventions");                  // documentation, as the file states it
   for (const auto& k : c.Keys()) {
     ConfigNode v = c.Child(k);
     if (v.IsSequence())
@@ -105,12 +151,14 @@ class Container4Dof : public Hull {
     L_ = length_m();
     U0_ = speed_m_s();
     if (std::fabs(p_.L - L_) > 1e-9 * L_)
-      ctx.data->Child("dimensions").Child("L").Fail("L differs from the normalisation length", "make them equal");
+      ctx.data->Child("dimensions")
+          .Child("L")
+          .Fail("L differs from the normalisation length", "make them equal");
     force_unit_N_ = moment_unit_Nm_ = 1;  // no external forces are taken (the model is closed)
   }
   std::vector<StateSpec> States() const override {
-    return {{"x_L", 0, "L"}, {"y_L", 0, "L"},     {"psi_rad", 0, "rad"}, {"u", 1, "u1"},
-            {"v", 0, "u1"},  {"r", 0, "rad/T"},  {"p", 0, "rad/T"},     {"phi_rad", 0, "rad"}};
+    return {{"x_L", 0, "L"}, {"y_L", 0, "L"},   {"psi_rad", 0, "rad"}, {"u", 1, "u1"},
+            {"v", 0, "u1"},  {"r", 0, "rad/T"}, {"p", 0, "rad/T"},     {"phi_rad", 0, "rad"}};
   }
   std::vector<ChannelSpec> SignalsRead() const override {
     return {{kRudder, "rad", 0.0, true}, {kShaft, "rpm", 0.0, true}};
@@ -143,7 +191,7 @@ class Container4Dof : public Hull {
                            " (container.m needs a positive speed and shaft speed)");
     }
     const double k = L_ / (U0_ * U0_);
-    dx[0] = xd(3) / U0_;          // x' = dx/dt / L * (L / U0)
+    dx[0] = xd(3) / U0_;  // x' = dx/dt / L * (L / U0)
     dx[1] = xd(4) / U0_;
     dx[2] = xd(5) * L_ / U0_;
     dx[3] = xd(0) * k;
@@ -152,7 +200,9 @@ class Container4Dof : public Hull {
     dx[6] = xd(6) * k * L_;
     dx[7] = xd(7) * L_ / U0_;
   }
-  Columns RecordColumns() const override { return {{"rudder_deg", "roll_deg", "roll_rate_deg_s", "shaft_rpm"}}; }
+  Columns RecordColumns() const override {
+    return {{"rudder_deg", "roll_deg", "roll_rate_deg_s", "shaft_rpm"}};
+  }
   void Record(const double* x, const VesselSignals& s, double* out) const override {
     out[0] = s[rudder_] * kRadToDeg;
     out[1] = x[7] * kRadToDeg;
@@ -196,16 +246,19 @@ class Shaft : public Actuator {
 };
 
 std::unique_ptr<Actuator> MakeShaft(const ConfigNode& c, const BuildContext& ctx) {
-  if (!ctx.hull_data) c.Fail("container_4dof_shaft belongs to a vessel", "list it under a vessel's actuators");
+  if (!ctx.hull_data)
+    c.Fail("container_4dof_shaft belongs to a vessel", "list it under a vessel's actuators");
   const Params p = ReadParams(*ctx.hull_data);
   return std::make_unique<Shaft>(p, c.Number("initial_rpm", 70.0, 0.0, 1e4), ctx.time_scale_s,
                                  c.Optional<std::string>("command", "shaft_rpm"));
 }
 
 void Register(Registry& r) {
-  r.AddHull("container_4dof", [](const HullContext& c) { return std::make_unique<Container4Dof>(c); },
-            "Son & Nomoto (1982) container ship, nonlinear 4-DOF surge-sway-roll-yaw (MSS container.m)");
-  r.Add<Actuator>("container_4dof_shaft", &MakeShaft, "container.m shaft: n_c limited, dn/dt = (n_c - n)/Tm(n)");
+  r.AddHull(
+      "container_4dof", [](const HullContext& c) { return std::make_unique<Container4Dof>(c); },
+      "Son & Nomoto (1982) container ship, nonlinear 4-DOF surge-sway-roll-yaw (MSS container.m)");
+  r.Add<Actuator>("container_4dof_shaft", &MakeShaft,
+                  "container.m shaft: n_c limited, dn/dt = (n_c - n)/Tm(n)");
 }
 
 }  // namespace

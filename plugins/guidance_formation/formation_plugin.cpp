@@ -14,7 +14,7 @@ namespace helmsman::formation {
 namespace {
 
 struct Memory : RunMemory {
-  Params p;   // per-run copy (tunables)
+  Params p;  // per-run copy (tunables)
   State s;
 };
 
@@ -24,19 +24,30 @@ struct TunableDef {
   double Params::*field;
 };
 const TunableDef kTunables[] = {
-    {"cross_gain", &Params::cross_gain},           {"max_correction_deg", &Params::max_correction_deg},
-    {"guide_rate_ff", &Params::guide_rate_ff},     {"heading_gain", &Params::heading_gain},
-    {"rate_gain", &Params::rate_gain},             {"rudder_limit_deg", &Params::rudder_limit_deg},
-    {"nominal_speed", &Params::nominal_speed},     {"along_gain", &Params::along_gain},
-    {"along_rate_gain", &Params::along_rate_gain}, {"dead_zone_L", &Params::dead_zone_L},
-    {"min_speed", &Params::min_speed},             {"max_speed", &Params::max_speed},
-    {"along_L", &Params::along_L},                 {"across_L", &Params::across_L},
+    {"cross_gain", &Params::cross_gain},
+    {"max_correction_deg", &Params::max_correction_deg},
+    {"guide_rate_ff", &Params::guide_rate_ff},
+    {"heading_gain", &Params::heading_gain},
+    {"rate_gain", &Params::rate_gain},
+    {"rudder_limit_deg", &Params::rudder_limit_deg},
+    {"nominal_speed", &Params::nominal_speed},
+    {"along_gain", &Params::along_gain},
+    {"along_rate_gain", &Params::along_rate_gain},
+    {"dead_zone_L", &Params::dead_zone_L},
+    {"min_speed", &Params::min_speed},
+    {"max_speed", &Params::max_speed},
+    {"along_L", &Params::along_L},
+    {"across_L", &Params::across_L},
 };
 
 class FormationStation : public GuidanceLaw {
  public:
-  FormationStation(Params p, std::string sensor, std::string guide_name, CommandPort rudder, CommandPort speed)
-      : p_(p), sensor_(std::move(sensor)), guide_(std::move(guide_name)), rudder_(std::move(rudder)),
+  FormationStation(Params p, std::string sensor, std::string guide_name, CommandPort rudder,
+                   CommandPort speed)
+      : p_(p),
+        sensor_(std::move(sensor)),
+        guide_(std::move(guide_name)),
+        rudder_(std::move(rudder)),
         speed_(std::move(speed)) {}
   std::vector<ChannelSpec> CommandsWritten() const override { return {rudder_.Spec(), speed_.Spec()}; }
   void Connect(const ChannelMap& m) override {
@@ -101,10 +112,10 @@ class FormationStation : public GuidanceLaw {
       if (c.channels[i] == name) return i;
     std::string known;
     for (const auto& ch : c.channels) known += (known.empty() ? "" : ", ") + ch;
-    throw ConfigError("guidance formation_station (vessel '" + c.world.names[c.controlled] +
-                      "', guide '" + guide_ + "'): needs the channel '" + name +
-                      "' of a range_bearing sensor with id '" + sensor_ +
-                      "' targeting the guide; the vessel's channels are: " + (known.empty() ? "(none)" : known));
+    throw ConfigError(
+        "guidance formation_station (vessel '" + c.world.names[c.controlled] + "', guide '" + guide_ +
+        "'): needs the channel '" + name + "' of a range_bearing sensor with id '" + sensor_ +
+        "' targeting the guide; the vessel's channels are: " + (known.empty() ? "(none)" : known));
   }
   Params p_;
   std::string sensor_, guide_;
@@ -119,7 +130,8 @@ std::unique_ptr<GuidanceLaw> Make(const ConfigNode& c, const BuildContext& ctx) 
   bool found = false;
   for (const auto& n : ctx.vessel_names) found = found || n == guide;
   if (!found) c.Child("guide").Fail("no vessel named '" + guide + "'", "name the guide ship");
-  if (guide == ctx.vessel) c.Child("guide").Fail("the guide must be another vessel than '" + ctx.vessel + "'", "");
+  if (guide == ctx.vessel)
+    c.Child("guide").Fail("the guide must be another vessel than '" + ctx.vessel + "'", "");
   const std::string sensor = c.Optional<std::string>("sensor", "range_bearing");
   // The four channels Channel() looks up must exist on the vessel: a configuration error at
   // load (at 'sensor:' when given), not at the first sample.
@@ -133,8 +145,8 @@ std::unique_ptr<GuidanceLaw> Make(const ConfigNode& c, const BuildContext& ctx) 
       const ConfigNode at = c.Has("sensor") ? c.Child("sensor") : c;
       at.Fail("vessel '" + ctx.vessel + "' has no sensor channel '" + name + "'",
               "give it a range_bearing sensor with id '" + sensor + "' targeting the guide '" + guide +
-                  "', or set 'sensor:' to its id (the vessel's channels: " + (known.empty() ? std::string("none") : known) +
-                  ")");
+                  "', or set 'sensor:' to its id (the vessel's channels: " +
+                  (known.empty() ? std::string("none") : known) + ")");
     }
   }
   // station: along/across offsets, or bearing/distance (not both)

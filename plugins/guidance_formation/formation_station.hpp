@@ -33,10 +33,10 @@ struct Rb {  // one range_bearing sample
 
 // What the own ship reconstructs from one range_bearing sample.
 struct Estimate {
-  double rel_x = 0, rel_y = 0;  // guide centre minus own centre, earth axes (L)
-  double psi_guide = 0;         // guide heading (rad, wrapped to (-pi, pi])
-  double psi_dif = 0;           // guide heading minus own heading, wrapped (rad) = PSIDIF
-  double along = 0, across = 0; // own position in the guide's axes (L)
+  double rel_x = 0, rel_y = 0;   // guide centre minus own centre, earth axes (L)
+  double psi_guide = 0;          // guide heading (rad, wrapped to (-pi, pi])
+  double psi_dif = 0;            // guide heading minus own heading, wrapped (rad) = PSIDIF
+  double along = 0, across = 0;  // own position in the guide's axes (L)
 };
 
 // d1 = R1 (cos(psi+BB1), sin(psi+BB1)) runs from the own fore sensor to the guide's fore
@@ -72,20 +72,20 @@ struct Params {
   double target_spacing_L = 1.0;  // DA: reflector spacing on the guide (L)
   double sensor_spacing_L = 1.0;  // DB: sensor spacing on the own ship (L)
   // heading law: psi_des = psi_guide_est - clamp(cross_gain * e_cross, +-max_correction)
-  double cross_gain = 0.6;              // rad of heading per L of cross error
-  double max_correction_deg = 25.0;     // limit of the cross-track correction
-  double guide_rate_ff = 1.0;           // feed-forward of the estimated guide yaw rate (-)
-  double guide_rate_tau_T = 0.5;        // low-pass of the guide heading-rate estimate (T)
+  double cross_gain = 0.6;           // rad of heading per L of cross error
+  double max_correction_deg = 25.0;  // limit of the cross-track correction
+  double guide_rate_ff = 1.0;        // feed-forward of the estimated guide yaw rate (-)
+  double guide_rate_tau_T = 0.5;     // low-pass of the guide heading-rate estimate (T)
   // autopilot: rudder = heading_gain * (psi - psi_des)[deg] + rate_gain * r[deg/T]
-  double heading_gain = 3.0;            // deg rudder per deg heading error
-  double rate_gain = 2.5;               // deg rudder per deg/T of yaw rate
+  double heading_gain = 3.0;  // deg rudder per deg heading error
+  double rate_gain = 2.5;     // deg rudder per deg/T of yaw rate
   double rudder_limit_deg = 30.0;
   // speed law: u_cmd = nominal - along_gain * e_along - along_rate_gain * de_along/dT
-  double nominal_speed = 1.0;           // the guide's ordered speed (units of u1), SPD01
-  double along_gain = 0.5;              // u1 per L of along error
-  double along_rate_gain = 1.0;         // u1 per (L/T) of along-error rate
-  double along_rate_tau_T = 0.3;        // low-pass of the along-error rate (T)
-  double dead_zone_L = 0.001;           // |e_along| below this: no proportional action (Fig. III-75)
+  double nominal_speed = 1.0;               // the guide's ordered speed (units of u1), SPD01
+  double along_gain = 0.5;                  // u1 per L of along error
+  double along_rate_gain = 1.0;             // u1 per (L/T) of along-error rate
+  double along_rate_tau_T = 0.3;            // low-pass of the along-error rate (T)
+  double dead_zone_L = 0.001;               // |e_along| below this: no proportional action (Fig. III-75)
   double min_speed = 0.5, max_speed = 1.5;  // command limits (units of u1)
 };
 
@@ -134,8 +134,8 @@ inline void Step(const Params& p, double T, const Rb& m, const Own& own, State& 
   // autopilot (seed 6514-6519 form), with the guide-rate feed-forward as a rate reference
   const double err_deg = WrapPi(own.psi - s.psi_des) * kRadToDeg;
   const double rate_err_deg = (own.r - p.guide_rate_ff * s.guide_rate) * kRadToDeg;
-  s.rudder_cmd = Clamp(p.heading_gain * err_deg + p.rate_gain * rate_err_deg, -p.rudder_limit_deg,
-                       p.rudder_limit_deg);
+  s.rudder_cmd =
+      Clamp(p.heading_gain * err_deg + p.rate_gain * rate_err_deg, -p.rudder_limit_deg, p.rudder_limit_deg);
   // speed law
   const double ep = std::fabs(s.e_along) < p.dead_zone_L ? 0.0 : s.e_along;
   s.speed_cmd = Clamp(p.nominal_speed - p.along_gain * ep - p.along_rate_gain * s.e_along_rate, p.min_speed,

@@ -73,7 +73,9 @@ class HeadingPid : public GuidanceLaw {
     m.thrust = Limit(-100.0, 100.0, p_.K_thruster * m.error);
     if (!p_.thruster.name.empty()) out[p_.thruster.slot] = m.thrust;
   }
-  Columns RecordColumns() const override { return {{"psi_ref_deg", "error_deg", "rudder_cmd_deg", "thruster_cmd_percent"}}; }
+  Columns RecordColumns() const override {
+    return {{"psi_ref_deg", "error_deg", "rudder_cmd_deg", "thruster_cmd_percent"}};
+  }
   void Record(const RunMemory* mem, double* out) const override {
     const auto& m = *static_cast<const Memory*>(mem);
     out[0] = m.psi_ref;
@@ -102,7 +104,8 @@ std::unique_ptr<GuidanceLaw> Make(const ConfigNode& c, const BuildContext& ctx) 
   p.limit_deg = c.Number("rudder_limit_deg", 35.0, 0.0, 90.0);
   p.time_scale_s = ctx.time_scale_s;
   if (c.Has("rudder_commands")) {
-    for (const auto& it : c.Child("rudder_commands").Items()) p.rudders.push_back({it.As<std::string>(), "deg"});
+    for (const auto& it : c.Child("rudder_commands").Items())
+      p.rudders.push_back({it.As<std::string>(), "deg"});
   } else {
     p.rudders.push_back({"rudder_deg", "deg"});
   }
@@ -110,14 +113,16 @@ std::unique_ptr<GuidanceLaw> Make(const ConfigNode& c, const BuildContext& ctx) 
     p.thruster = {c.Require<std::string>("thruster_command"), "%"};
     p.K_thruster = c.Number("thruster_gain_percent_per_deg", 10.0, 0.0, 1e4);
   } else if (c.Has("thruster_gain_percent_per_deg")) {
-    c.Child("thruster_gain_percent_per_deg").Fail("given without a thruster_command", "name the thruster's command");
+    c.Child("thruster_gain_percent_per_deg")
+        .Fail("given without a thruster_command", "name the thruster's command");
   }
   return std::make_unique<HeadingPid>(p);
 }
 
 void Register(Registry& r) {
-  r.Add<GuidanceLaw>("heading_pid", &Make,
-                     "heading autopilot (PID) driving named rudder commands and an optional thruster command");
+  r.Add<GuidanceLaw>(
+      "heading_pid", &Make,
+      "heading autopilot (PID) driving named rudder commands and an optional thruster command");
 }
 
 }  // namespace

@@ -39,13 +39,13 @@ struct RasMemory : RunMemory {
 class HdgrasAutopilot : public GuidanceLaw {
  public:
   struct Params {
-    std::string id, where;            // for messages
+    std::string id, where;  // for messages
     std::string sensor = "range_bearing";
     int IS = 1;
     double DD = 0.2, RD = 1.0;
     enum { kFixed, kSwtch, kSwtchf } schedule = kSwtch;
     GainSet fixed_set = kApproach;
-    Gains fixed;                      // schedule fixed
+    Gains fixed;  // schedule fixed
     ScheduleParams sp;
     int initial_N = 1;
     double XOFS0 = 0, XOFSD = 0, offset_switch_s = 450.0, time_scale_s = 20.84765;
@@ -59,7 +59,8 @@ class HdgrasAutopilot : public GuidanceLaw {
   std::vector<ChannelSpec> CommandsWritten() const override { return {p_.rudder.Spec()}; }
   void Connect(const ChannelMap& m) override { p_.rudder.Connect(m); }
   explicit HdgrasAutopilot(Params p) : p_(std::move(p)) {
-    for (const char* ch : {"R1", "B1", "BB1", "R2", "B2", "BB2"}) channel_names_.push_back(p_.sensor + "." + ch);
+    for (const char* ch : {"R1", "B1", "BB1", "R2", "B2", "BB2"})
+      channel_names_.push_back(p_.sensor + "." + ch);
   }
 
   std::unique_ptr<RunMemory> AllocateMemory() const override {
@@ -104,12 +105,17 @@ class HdgrasAutopilot : public GuidanceLaw {
     if (p_.schedule == Params::kFixed) {
       if (set == "fixed" || set == SetName(p_.fixed_set)) target = &m->fixed;
     } else {
-      target = set == "approach" ? &m->sp.approach : set == "settling" ? &m->sp.settling
-                                                                       : set == "turn" ? &m->sp.turn : nullptr;
+      target = set == "approach"   ? &m->sp.approach
+               : set == "settling" ? &m->sp.settling
+               : set == "turn"     ? &m->sp.turn
+                                   : nullptr;
     }
     if (!target) return false;
-    double* field = g == "RSENS" ? &target->RSENS : g == "WTSENS" ? &target->WTSENS
-                    : g == "RGN" ? &target->RGN : g == "VFBG" ? &target->VFBG : nullptr;
+    double* field = g == "RSENS"    ? &target->RSENS
+                    : g == "WTSENS" ? &target->WTSENS
+                    : g == "RGN"    ? &target->RGN
+                    : g == "VFBG"   ? &target->VFBG
+                                    : nullptr;
     if (!field) return false;
     *field = v;
     InitialGains(*m);  // the gains before the first Update() follow the tuned set
@@ -150,15 +156,28 @@ class HdgrasAutopilot : public GuidanceLaw {
   }
 
   Columns RecordColumns() const override {
-    return {{"PSIADC", "PSIDIF", "PSIDES_deg", "DA", "AA1_deg", "AMDX", "AMDY", "gain_set", "N",
-             "RSENS", "WTSENS", "RGN", "VFBG", "rudder_cmd_deg", "XOFS", "DDUMB_deg"}};
+    return {{"PSIADC", "PSIDIF", "PSIDES_deg", "DA", "AA1_deg", "AMDX", "AMDY", "gain_set", "N", "RSENS",
+             "WTSENS", "RGN", "VFBG", "rudder_cmd_deg", "XOFS", "DDUMB_deg"}};
   }
   void Record(const RunMemory* mem, double* out) const override {
     const auto* m = static_cast<const RasMemory*>(mem);
     const Gains& g = m->sched.gains;
-    const double v[] = {m->PSIADC, m->PSIDIF, m->PSIDED, m->DA, m->AA1 * kRadToDeg, m->AMDX, m->AMDY,
-                        static_cast<double>(m->sched.set), static_cast<double>(m->sched.N),
-                        g.RSENS, g.WTSENS, g.RGN, g.VFBG, m->rudder_cmd, m->XOFS, m->DDUMB};
+    const double v[] = {m->PSIADC,
+                        m->PSIDIF,
+                        m->PSIDED,
+                        m->DA,
+                        m->AA1 * kRadToDeg,
+                        m->AMDX,
+                        m->AMDY,
+                        static_cast<double>(m->sched.set),
+                        static_cast<double>(m->sched.N),
+                        g.RSENS,
+                        g.WTSENS,
+                        g.RGN,
+                        g.VFBG,
+                        m->rudder_cmd,
+                        m->XOFS,
+                        m->DDUMB};
     for (std::size_t i = 0; i < sizeof(v) / sizeof(v[0]); ++i) out[i] = v[i];
   }
 
@@ -214,13 +233,15 @@ class HdgrasAutopilot : public GuidanceLaw {
     return Measurements{v[m.idx[0]], v[m.idx[1]], v[m.idx[2]], v[m.idx[3]], v[m.idx[4]], v[m.idx[5]]};
   }
 
-  static std::string SetName(GainSet s) { return s == kApproach ? "approach" : s == kSettling ? "settling" : "turn"; }
+  static std::string SetName(GainSet s) {
+    return s == kApproach ? "approach" : s == kSettling ? "settling" : "turn";
+  }
   void InitialGains(RasMemory& m) const {
     if (p_.schedule == Params::kFixed) {
       m.sched.set = p_.fixed_set;
       m.sched.gains = m.fixed;
     } else {
-      m.sched.set = kApproach;          // program #6: PARAM RSENS... = the approach set
+      m.sched.set = kApproach;  // program #6: PARAM RSENS... = the approach set
       m.sched.gains = m.sp.approach;
     }
   }
@@ -243,7 +264,9 @@ Gains ReadGains(const ConfigNode& n, const Gains& d) {
   return g;
 }
 
-GainSet SetOf(const std::string& s) { return s == "approach" ? kApproach : s == "settling" ? kSettling : kTurn; }
+GainSet SetOf(const std::string& s) {
+  return s == "approach" ? kApproach : s == "settling" ? kSettling : kTurn;
+}
 
 }  // namespace
 
@@ -264,8 +287,9 @@ std::unique_ptr<GuidanceLaw> MakeHdgrasAutopilot(const ConfigNode& c, const Buil
       for (const auto& k : have) known += (known.empty() ? "" : ", ") + k;
       const ConfigNode at = c.Has("sensor") ? c.Child("sensor") : c;
       at.Fail("vessel '" + ctx.vessel + "' has no sensor channel '" + name + "'",
-              "give the vessel a range_bearing sensor with id '" + p.sensor + "' or set 'sensor:' to its id (channels: " +
-                  (known.empty() ? std::string("none") : known) + ")");
+              "give the vessel a range_bearing sensor with id '" + p.sensor +
+                  "' or set 'sensor:' to its id (channels: " + (known.empty() ? std::string("none") : known) +
+                  ")");
     }
   }
   p.time_scale_s = ctx.time_scale_s;
@@ -306,16 +330,19 @@ std::unique_ptr<GuidanceLaw> MakeHdgrasAutopilot(const ConfigNode& c, const Buil
   Gains sd = sp.approach;
   sd.RSENS = 4.0;
   sp.settling = ReadGains(gn.OptionalChild("settling"), sd);
-  sp.turn = ReadGains(gn.OptionalChild("turn"),
-                      Gains{1.99765, 0.7357, 49.97757, sp.final_form ? 0.1 : 0.084028});
+  sp.turn =
+      ReadGains(gn.OptionalChild("turn"), Gains{1.99765, 0.7357, 49.97757, sp.final_form ? 0.1 : 0.084028});
   // schedule fixed: one gain set, optionally overridden key by key under gains.fixed
   only_if(!scheduled, "fixed_set", with_sched, "use it with schedule: fixed");
   p.fixed_set = SetOf(c.Choice("fixed_set", {"approach", "settling", "turn"}, "approach"));
-  const Gains& base = p.fixed_set == kApproach ? sp.approach : p.fixed_set == kSettling ? sp.settling : sp.turn;
+  const Gains& base = p.fixed_set == kApproach   ? sp.approach
+                      : p.fixed_set == kSettling ? sp.settling
+                                                 : sp.turn;
   if (!scheduled) {
     p.fixed = ReadGains(gn.OptionalChild("fixed"), base);
   } else if (gn.Has("fixed")) {
-    gn.Child("fixed").Fail("has no effect with schedule '" + sched + "'", "use gains.fixed with schedule: fixed");
+    gn.Child("fixed").Fail("has no effect with schedule '" + sched + "'",
+                           "use gains.fixed with schedule: fixed");
   }
 
   // schedule thresholds
@@ -346,7 +373,8 @@ std::unique_ptr<GuidanceLaw> MakeHdgrasAutopilot(const ConfigNode& c, const Buil
   p.rudder_limit_deg = c.Number("rudder_limit_deg", 30.0, 0.0, 90.0);
   const std::string guard = c.Choice("arcsin_guard", {"clamp", "shrink"}, "clamp");
   p.guard = guard == "clamp" ? ArcsinGuard::kClamp : ArcsinGuard::kShrink;
-  only_if(guard == "shrink", "arcsin_shrink_factor", "arcsin_guard '" + guard + "'", "use it with arcsin_guard: shrink");
+  only_if(guard == "shrink", "arcsin_shrink_factor", "arcsin_guard '" + guard + "'",
+          "use it with arcsin_guard: shrink");
   p.shrink_factor = c.Number("arcsin_shrink_factor", 0.99, 1e-6, 1.0 - 1e-12);
   p.circular_mean = c.Choice("mean_bearing", {"arithmetic", "circular"}, "arithmetic") == "circular";
   p.per_stage = c.Choice("evaluate", {"per_stage", "per_sample"}, "per_stage") == "per_stage";

@@ -126,9 +126,10 @@ std::unique_ptr<GuidanceLaw> MakeRasSpeed(const ConfigNode& c, const BuildContex
   if (!(p.spd02 > p.spd01)) {
     std::ostringstream os;
     os << "SPD02 = " << p.spd02 << " must exceed SPD01 = " << p.spd01;
-    (c.Has("SPD02") ? c.Child("SPD02") : c).Fail(
-        os.str() + (c.Has("SPD02") ? "" : " (SPD02 defaults to the vessel's initial.u)"),
-        "the laws approach from astern: the linear part -ADX*(SPD02-SPD01) is a negative feedback only for SPD02 > SPD01");
+    (c.Has("SPD02") ? c.Child("SPD02") : c)
+        .Fail(os.str() + (c.Has("SPD02") ? "" : " (SPD02 defaults to the vessel's initial.u)"),
+              "the laws approach from astern: the linear part -ADX*(SPD02-SPD01) is a negative feedback only "
+              "for SPD02 > SPD01");
   }
   const double ds = p.spd02 - p.spd01;
 
@@ -153,7 +154,8 @@ std::unique_ptr<GuidanceLaw> MakeRasSpeed(const ConfigNode& c, const BuildContex
       try {
         v = n.As<double>();
       } catch (const ConfigError&) {
-        n.Fail("'" + text + "' is neither a number nor swcl", "a positive number (SW*(SPD02-SPD01) is the switching |ADX|), or swcl");
+        n.Fail("'" + text + "' is neither a number nor swcl",
+               "a positive number (SW*(SPD02-SPD01) is the switching |ADX|), or swcl");
       }
       if (!(v > 0) || !std::isfinite(v)) n.Fail("value " + text + " is out of range", "must be > 0");
       p.sw = v;
@@ -171,10 +173,10 @@ std::unique_ptr<GuidanceLaw> MakeRasSpeed(const ConfigNode& c, const BuildContex
     p.offset_switch_s = c.Number("offset_switch_s", 450.0, 0.0, INFINITY);
   } else {
     for (const char* k : {"XOFSD", "offset_switch_s"})
-      if (c.Has(k)) c.Child(k).Fail(std::string(k) + " applies to law spdofc only", "remove it, or use law spdofc");
+      if (c.Has(k))
+        c.Child(k).Fail(std::string(k) + " applies to law spdofc only", "remove it, or use law spdofc");
   }
-  if (!(ctx.time_scale_s > 0))
-    throw InternalError("ras_speed: BuildContext::time_scale_s is not set");
+  if (!(ctx.time_scale_s > 0)) throw InternalError("ras_speed: BuildContext::time_scale_s is not set");
   p.time_scale_s = ctx.time_scale_s;
 
   p.adx_source = c.Choice("adx_source", {"trans", "sensor"}, "trans") == "trans" ? AdxSource::kTrans
@@ -182,7 +184,8 @@ std::unique_ptr<GuidanceLaw> MakeRasSpeed(const ConfigNode& c, const BuildContex
   if (p.adx_source == AdxSource::kSensor) {
     p.sensor = c.Optional<std::string>("sensor", "range_bearing");
   } else if (c.Has("sensor")) {
-    c.Child("sensor").Fail("'sensor' is used only with adx_source: sensor", "remove it, or set adx_source: sensor");
+    c.Child("sensor").Fail("'sensor' is used only with adx_source: sensor",
+                           "remove it, or set adx_source: sensor");
   }
   p.per_stage = c.Choice("evaluate", {"per_stage", "per_sample"}, "per_stage") == "per_stage";
   p.speed.name = c.Optional<std::string>("command", p.speed.name);

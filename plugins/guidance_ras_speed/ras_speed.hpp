@@ -23,27 +23,27 @@ enum class AdxSource {
 struct RasSpeedParams {
   CommandPort speed{"speed", "u1"};  // the command it writes (`command:`)
   Law law = Law::kSpdrec;
-  std::size_t reference = 0;      // vessel index of ship A
-  std::size_t controlled = 1;     // vessel index of ship B (from the BuildContext)
-  double spd01 = 1.0;             // SPD01: reference speed, u1
-  double spd02 = 1.5;             // SPD02: approach speed, u1
+  std::size_t reference = 0;                             // vessel index of ship A
+  std::size_t controlled = 1;                            // vessel index of ship B (from the BuildContext)
+  double spd01 = 1.0;                                    // SPD01: reference speed, u1
+  double spd02 = 1.5;                                    // SPD02: approach speed, u1
   double sw = std::numeric_limits<double>::quiet_NaN();  // SW (NaN for spdctr)
   bool sw_from_swcl = false;
   double dead_zone = kDeadZoneL;  // L
   UpperBranch upper = UpperBranch::kSymmetric;
-  double xofsd = 0.0;             // XOFSD, L (spdofc only)
-  double xofs_initial = 0.0;      // XOFS before the switch (the DSL's PARAM XOFS=0.0)
-  double offset_switch_s = 450.0; // ATIME after which XOFS = XOFSD, s
-  double time_scale_s = 20.84765; // LUC, s per unit T (ATIME = LUC*TIME)
+  double xofsd = 0.0;              // XOFSD, L (spdofc only)
+  double xofs_initial = 0.0;       // XOFS before the switch (the DSL's PARAM XOFS=0.0)
+  double offset_switch_s = 450.0;  // ATIME after which XOFS = XOFSD, s
+  double time_scale_s = 20.84765;  // LUC, s per unit T (ATIME = LUC*TIME)
   AdxSource adx_source = AdxSource::kTrans;
   std::string sensor = "range_bearing";  // sensor id whose channels R1, R2, BB1, BB2 are read
-  bool per_stage = true;          // evaluate the law at every integrator stage (DSL DERIVATIVE)
+  bool per_stage = true;                 // evaluate the law at every integrator stage (DSL DERIVATIVE)
 };
 
 // Per-run memory: what the last Update() left.
 struct RasSpeedMemory : RunMemory {
   bool updated = false;
-  double xofs = 0;                // the offset in force (set once per sample)
+  double xofs = 0;  // the offset in force (set once per sample)
   double adx = std::numeric_limits<double>::quiet_NaN();
   double speed_cmd = std::numeric_limits<double>::quiet_NaN();
 };

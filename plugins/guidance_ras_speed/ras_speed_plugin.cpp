@@ -6,8 +6,9 @@
 namespace helmsman::ras_speed {
 namespace {
 void Register(Registry& r) {
-  r.Add<GuidanceLaw>("ras_speed", &MakeRasSpeed,
-                     "RAS speed laws SPDCTR/SPDREC/SPDOFC (+SWCL): speed command from ADX (ch. III.B, Programs #5-#10)");
+  r.Add<GuidanceLaw>(
+      "ras_speed", &MakeRasSpeed,
+      "RAS speed laws SPDCTR/SPDREC/SPDOFC (+SWCL): speed command from ADX (ch. III.B, Programs #5-#10)");
 }
 }  // namespace
 }  // namespace helmsman::ras_speed

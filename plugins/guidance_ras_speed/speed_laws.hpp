@@ -53,8 +53,8 @@ inline double Sprec(double adx, double spd01, double spd02, double sw, double de
 //   e > -SWTCH          -> upper branch            (no ABS here, seed line 5139)
 //   |e| < dead_zone     -> SPD01
 //   otherwise           -> -e*(SPD02 - SPD01) + SPD01
-double Spdofc(double adx, double spd01, double spd02, double sw, double xofs,
-              double dead_zone = kDeadZoneL, UpperBranch upper = UpperBranch::kSymmetric);
+double Spdofc(double adx, double spd01, double spd02, double sw, double xofs, double dead_zone = kDeadZoneL,
+              UpperBranch upper = UpperBranch::kSymmetric);
 
 // Table III-5 (seed lines 1468-1477): least-squares fits SW(dS), dS = SPD02 - SPD01, of
 // degree 1..5. kTableIII5[d-1] holds the coefficients of powers 5, 4, 3, 2, 1, 0 (zero where

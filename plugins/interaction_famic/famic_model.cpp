@@ -18,8 +18,8 @@ namespace {
 using helmsman::CsvRow;
 using helmsman::CsvTable;
 
-[[noreturn]] void Fail(const std::string& path, int line, const std::string& column,
-                       const std::string& what, const std::string& allowed) {
+[[noreturn]] void Fail(const std::string& path, int line, const std::string& column, const std::string& what,
+                       const std::string& allowed) {
   CsvTable::Fail(path, line, column, what, allowed);
 }
 
@@ -42,9 +42,7 @@ double Horner(const std::vector<double>& c, double X) {
 
 }  // namespace
 
-std::string CurveName(char family, int k) {
-  return std::string(1, family) + std::to_string(40 + 10 * k);
-}
+std::string CurveName(char family, int k) { return std::string(1, family) + std::to_string(40 + 10 * k); }
 
 Coeffs LoadCoefficients(const std::string& csv) {
   const CsvTable f = CsvTable::Read(csv);
@@ -69,11 +67,9 @@ Coeffs LoadCoefficients(const std::string& csv) {
     if (fam == 0)
       Fail(csv, row.line, "curve", "'" + name + "' is not a FAMIC curve",
            "allowed: Y50, Y60, ..., Y150 and N50, N60, ..., N150");
-    const std::string want_array =
-        std::string(fam == 'Y' ? "YY(" : "YN(") + std::to_string(k) + ")";
+    const std::string want_array = std::string(fam == 'Y' ? "YY(" : "YN(") + std::to_string(k) + ")";
     if (row.fields[cArray] != want_array)
-      Fail(csv, row.line, "famic_array",
-           "'" + row.fields[cArray] + "' does not match curve " + name,
+      Fail(csv, row.line, "famic_array", "'" + row.fields[cArray] + "' does not match curve " + name,
            "curve " + name + " is " + want_array);
     const double dy = f.Number(row, cDy);
     if (dy != 40.0 + 10.0 * k)
@@ -141,11 +137,11 @@ Family FamilyValue(const Coeffs& c, const Params& p, double partner_offset, doub
   // Lateral interpolation, seed lines 5975-5996 (OCR merges YY/YN lines, decision F4).
   const double ADYL = p.length_ft * std::fabs(ADY);  // seed line 5976, feet
   const double XII = (ADYL - 40.0) / 10.0;           // seed line 5977
-  if (XII < 1.0) {  // < 50 ft: the 50-ft curve (seed line 5979 -> label 4)
+  if (XII < 1.0) {                                   // < 50 ft: the 50-ft curve (seed line 5979 -> label 4)
     f.Y = cv.YY[0];
     f.N = cv.YN[0];
-  } else if (XII > 11.0) {  // > 150 ft (seed line 5980 shows "1.0": decision F3)
-    if (ADYL > 200.0) return Family{};  // seed line 5991: nothing beyond 200 ft
+  } else if (XII > 11.0) {                             // > 150 ft (seed line 5980 shows "1.0": decision F3)
+    if (ADYL > 200.0) return Family{};                 // seed line 5991: nothing beyond 200 ft
     const double taper = 1.0 + (150.0 - ADYL) / 50.0;  // seed lines 5992-5994
     f.Y = cv.YY[10] * taper;
     f.N = cv.YN[10] * taper;
@@ -163,8 +159,7 @@ Family FamilyValue(const Coeffs& c, const Params& p, double partner_offset, doub
   return f;
 }
 
-Forces Evaluate(const Coeffs& c, const Params& p, double ADX, double ADY, double CDOT1,
-                double CDOT2) {
+Forces Evaluate(const Coeffs& c, const Params& p, double ADX, double ADY, double CDOT1, double CDOT2) {
   // Speed factors (seed lines 497-506, 5616-5618, 5765-5775; decision F6).
   double SPDP1 = 1.0, SPDP2 = 1.0;
   if (p.speed == Params::kReferenceSpeedSquared) {
@@ -180,7 +175,7 @@ Forces Evaluate(const Coeffs& c, const Params& p, double ADX, double ADY, double
   out.YN2 = -b.N * SPDP2 * p.xlp2 * 1.0e-05;
   // Pass 2, ship 1 (reference ship A): its partner B is +ADX ahead (seed line 6010).
   const Family a = FamilyValue(c, p, ADX, ADY);
-  out.YY1 = a.Y * SPDP1 * p.xlp1 * 1.0e-05;   // seed lines 6012-6013
+  out.YY1 = a.Y * SPDP1 * p.xlp1 * 1.0e-05;  // seed lines 6012-6013
   out.YN1 = a.N * SPDP1 * p.xlp1 * 1.0e-05;
   if (ADY < 0.0) {  // seed lines 6014-6018
     out.YY1 = -out.YY1;

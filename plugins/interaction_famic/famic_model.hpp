@@ -40,12 +40,12 @@ struct Coeffs {
 Coeffs LoadCoefficients(const std::string& csv);
 
 struct Params {
-  double x_scale_ft = 250.0;   // X = DX_ft / x_scale_ft (RECONSTRUCTED, README F1) [ft]
-  double length_ft = 527.8;    // XL2: converts ADX, ADY (ship lengths) to feet [ft]
+  double x_scale_ft = 250.0;  // X = DX_ft / x_scale_ft (RECONSTRUCTED, README F1) [ft]
+  double length_ft = 527.8;   // XL2: converts ADX, ADY (ship lengths) to feet [ft]
   enum SpeedFactor {
-    kNone,                     // SPDP1 = SPDP2 = 1 (the thesis body, seed line 506)
-    kReferenceSpeedSquared,    // SPDP1 = SPDP2 = CDOT1^2 (recommended, seed 5769-5771)
-    kControlSpeedSquared,      // SPDP2 = CDOT2^2, SPDP1 = CDOT1^2 (worst case, seed 5767)
+    kNone,                   // SPDP1 = SPDP2 = 1 (the thesis body, seed line 506)
+    kReferenceSpeedSquared,  // SPDP1 = SPDP2 = CDOT1^2 (recommended, seed 5769-5771)
+    kControlSpeedSquared,    // SPDP2 = CDOT2^2, SPDP1 = CDOT1^2 (worst case, seed 5767)
   } speed = kNone;
   double xlp1 = 1.0, xlp2 = 1.0;  // length correction factors XLP1, XLP2 [-] (README F7)
 };
@@ -71,8 +71,7 @@ struct Forces {
   double YY1 = 0, YY2 = 0;  // lateral force on ship A / ship B
   double YN1 = 0, YN2 = 0;  // yaw moment on ship A / ship B
 };
-Forces Evaluate(const Coeffs& c, const Params& p, double ADX, double ADY, double CDOT1,
-                double CDOT2);
+Forces Evaluate(const Coeffs& c, const Params& p, double ADX, double ADY, double CDOT1, double CDOT2);
 
 // Curve name for index k = 1..11: "Y50".."Y150" / "N50".."N150".
 std::string CurveName(char family, int k);

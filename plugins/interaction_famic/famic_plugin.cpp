@@ -16,7 +16,6 @@ std::string DataFile(const ConfigNode& n, const std::string& key, const std::str
   return FindPluginData(n, key, name, HELMSMAN_FAMIC_DATA_DIR, "interaction_famic");
 }
 
-
 // Dissimilar ships: slopes::SizeCorrection (plugins/interaction_slopes/dissimilar.hpp).
 // FAMIC applies the force factors through its length-correction multipliers, XLP1 (on
 // ship A) and XLP2 (on ship B), and the position factors to ADX, ADY; the curves are read
@@ -63,17 +62,20 @@ std::unique_ptr<InteractionModel> Make(const ConfigNode& n, const BuildContext& 
   Params p;
   p.x_scale_ft = n.Number("x_scale_ft", 250.0, 1e-3, 1e6);
   p.length_ft = n.Number("length_ft", 527.8, 1e-3, 1e6);
-  const std::string sf = n.Choice("speed_factor", {"none", "reference_speed_squared", "control_speed_squared"}, "none");
+  const std::string sf =
+      n.Choice("speed_factor", {"none", "reference_speed_squared", "control_speed_squared"}, "none");
   p.speed = sf == "none" ? Params::kNone
-                         : (sf == "reference_speed_squared" ? Params::kReferenceSpeedSquared : Params::kControlSpeedSquared);
+                         : (sf == "reference_speed_squared" ? Params::kReferenceSpeedSquared
+                                                            : Params::kControlSpeedSquared);
   ConfigNode lc = n.OptionalChild("length_correction");
   p.xlp1 = lc.Number("xlp1", 1.0, 0.0, 1e3);
   p.xlp2 = lc.Number("xlp2", 1.0, 0.0, 1e3);
   const bool both = n.Choice("apply_to", {"control", "both"}, "control") == "both";
   const SizeCorrection sc = ReadSizeCorrection(n, ctx, 527.8);
   if (sc.enabled && p.speed != Params::kNone && sc.speed_exponent != 0)
-    n.Child("speed_factor").Fail("the thesis's speed_factor and dissimilar.speed_exponent would both scale the forces by speed",
-                                 "set speed_factor: none, or dissimilar.speed_exponent: 0");
+    n.Child("speed_factor")
+        .Fail("the thesis's speed_factor and dissimilar.speed_exponent would both scale the forces by speed",
+              "set speed_factor: none, or dissimilar.speed_exponent: 0");
   const std::string file = DataFile(n, "coefficients", "famic_coefficients.csv");
   try {
     return std::make_unique<FamicInteraction>(LoadCoefficients(file), p, both, sc);

@@ -10,9 +10,9 @@
 
 namespace helmsman::slopes {
 
-// Off by default: the thesis's two equal Mariners at 15 kt, bit-identical. When on, the pair's positions (in the
-// scenario's length unit, BuildContext::length_ft) are converted to feet and to the table's
-// ship length L0 with the pair's mean length Lm = (La + Lb)/2:
+// Off by default: the thesis's two equal Mariners at 15 kt, bit-identical. When on, the pair's positions (in
+// the scenario's length unit, BuildContext::length_ft) are converted to feet and to the table's ship length
+// L0 with the pair's mean length Lm = (La + Lb)/2:
 //   ADX_table = ADX * (Ls/L0) * (L0/Lm)^x_exponent,  ADY_table = ADY * (Ls/L0) * (L0/Lm)^y_exponent
 // and the force/moment on ship k (partner p) is multiplied by
 //   (L_p/L_k)^force_exponent * (U_p/U_ref)^speed_exponent,
@@ -37,13 +37,16 @@ struct SizeCorrection {
     f.sy = base * std::pow(table_length_ft / Lm, y_exponent);
     const double Ua = a.kin.u * a.hull->speed_kt(), Ub = b.kin.u * b.hull->speed_kt();
     const double refa = speed_own ? Ua : table_speed_kt, refb = speed_own ? Ub : table_speed_kt;
-    f.fa = std::pow(Lb / La, force_exponent) * (speed_exponent == 0 ? 1.0 : std::pow(Ub / refa, speed_exponent));
-    f.fb = std::pow(La / Lb, force_exponent) * (speed_exponent == 0 ? 1.0 : std::pow(Ua / refb, speed_exponent));
+    f.fa =
+        std::pow(Lb / La, force_exponent) * (speed_exponent == 0 ? 1.0 : std::pow(Ub / refa, speed_exponent));
+    f.fb =
+        std::pow(La / Lb, force_exponent) * (speed_exponent == 0 ? 1.0 : std::pow(Ua / refb, speed_exponent));
     return f;
   }
 };
 
-inline SizeCorrection ReadSizeCorrection(const ConfigNode& n, const BuildContext& ctx, double table_length_default) {
+inline SizeCorrection ReadSizeCorrection(const ConfigNode& n, const BuildContext& ctx,
+                                         double table_length_default) {
   SizeCorrection c;
   ConfigNode d = n.OptionalChild("dissimilar");
   if (d.IsNull()) return c;

@@ -19,8 +19,8 @@ namespace {
 using helmsman::CsvRow;
 using helmsman::CsvTable;
 
-[[noreturn]] void Fail(const std::string& path, int line, const std::string& column,
-                       const std::string& what, const std::string& allowed) {
+[[noreturn]] void Fail(const std::string& path, int line, const std::string& column, const std::string& what,
+                       const std::string& allowed) {
   CsvTable::Fail(path, line, column, what, allowed);
 }
 
@@ -39,15 +39,12 @@ std::string YColumnName(int J) {
 // Reads one 23 x 16 SLOPES table (Z or W), units of 1e-5.
 std::vector<std::vector<double>> ReadTable(const std::string& path) {
   const CsvTable f = CsvTable::Read(path);
-  const std::string layout =
-      "the header must be I,X_norm,J01_Y0.10,...,J16_Y0.40 (23 rows x 16 DY columns)";
+  const std::string layout = "the header must be I,X_norm,J01_Y0.10,...,J16_Y0.40 (23 rows x 16 DY columns)";
   // Exactly the 2 + 16 expected columns, in any order.
   for (const auto& name : f.header) {
     bool known = name == "I" || name == "X_norm";
     for (int J = 1; J <= kNumY && !known; ++J) known = name == YColumnName(J);
-    if (!known)
-      Fail(path, f.header_line, name.empty() ? "(empty name)" : name, "unexpected column",
-           layout);
+    if (!known) Fail(path, f.header_line, name.empty() ? "(empty name)" : name, "unexpected column", layout);
   }
   const std::size_t cI = f.Column("I", layout);
   const std::size_t cX = f.Column("X_norm", layout);
@@ -62,8 +59,7 @@ std::vector<std::vector<double>> ReadTable(const std::string& path) {
   for (const CsvRow& row : f.rows) {
     const int I = static_cast<int>(T.size()) + 1;
     if (I > kNumX)
-      Fail(path, row.line, "I", "more than 23 data rows",
-           "a SLOPES table has exactly 23 rows (I = 1..23)");
+      Fail(path, row.line, "I", "more than 23 data rows", "a SLOPES table has exactly 23 rows (I = 1..23)");
     const int got = f.Integer(row, cI, -1000000, 1000000);
     if (got != I)
       Fail(path, row.line, "I", "row index " + std::to_string(got) + " out of order",
@@ -72,8 +68,7 @@ std::vector<std::vector<double>> ReadTable(const std::string& path) {
     if (std::fabs(xn - CodedX(I)) > 1e-6) {
       std::ostringstream want;
       want << "X_norm must be -1.1 + 0.1(I-1) = " << CodedX(I) << " for I = " << I;
-      Fail(path, row.line, "X_norm", "'" + row.fields[cX] + "' does not match the grid",
-           want.str());
+      Fail(path, row.line, "X_norm", "'" + row.fields[cX] + "' does not match the grid", want.str());
     }
     std::vector<double> r;
     for (std::size_t c : cJ) r.push_back(f.Number(row, c));
@@ -81,8 +76,7 @@ std::vector<std::vector<double>> ReadTable(const std::string& path) {
   }
   if (static_cast<int>(T.size()) != kNumX)
     Fail(path, f.rows.empty() ? f.header_line : f.rows.back().line, "I",
-         "only " + std::to_string(T.size()) + " data rows",
-         "a SLOPES table has exactly 23 rows (I = 1..23)");
+         "only " + std::to_string(T.size()) + " data rows", "a SLOPES table has exactly 23 rows (I = 1..23)");
   return T;
 }
 
@@ -109,7 +103,7 @@ IbmShort FromDouble(double x) {
   if (x == 0) return r;
   r.neg = x < 0;
   int bexp = 0;
-  std::frexp(std::fabs(x), &bexp);             // |x| in [2^(bexp-1), 2^bexp)
+  std::frexp(std::fabs(x), &bexp);                        // |x| in [2^(bexp-1), 2^bexp)
   r.exp = (bexp >= 0) ? (bexp + 3) / 4 : -((-bexp) / 4);  // ceil(bexp / 4)
   r.frac = static_cast<std::int64_t>(std::floor(std::ldexp(std::fabs(x), 24 - 4 * r.exp)));
   return r;
@@ -121,8 +115,8 @@ IbmShort Add(IbmShort a, IbmShort b) {
   if (a.frac == 0) return b;
   if (b.frac == 0) return a;
   if (a.exp < b.exp) std::swap(a, b);
-  const int shift = a.exp - b.exp;              // hex digits
-  const std::int64_t A7 = a.frac << 4;          // 7 digits: 6 + guard
+  const int shift = a.exp - b.exp;      // hex digits
+  const std::int64_t A7 = a.frac << 4;  // 7 digits: 6 + guard
   const std::int64_t B7 = shift > 7 ? 0 : ((b.frac << 4) >> (4 * shift));
   std::int64_t S = (a.neg ? -A7 : A7) + (b.neg ? -B7 : B7);
   IbmShort r;
@@ -173,8 +167,7 @@ IbmShort Div(const IbmShort& a, const IbmShort& b) {
 double LegacyAt(const std::vector<std::vector<double>>& T, int i, int j) {
   const int linear = (i - 1) + kNumX * (j - 1);
   const int ii = linear % kNumX, jj = linear / kNumX;
-  if (i < 1 || j < 1 || jj >= kNumY)
-    throw std::logic_error("slopes: table access outside the Z/W storage");
+  if (i < 1 || j < 1 || jj >= kNumY) throw std::logic_error("slopes: table access outside the Z/W storage");
   return T[ii][jj];
 }
 
@@ -186,14 +179,13 @@ void Locate(double v, double v0, double step, int n, int& i, double& t) {
   t = std::clamp(p - i, 0.0, 1.0);
 }
 
-double BilinearAt(const Table& tb, const std::vector<std::vector<double>>& T, double x,
-                  double y) {
+double BilinearAt(const Table& tb, const std::vector<std::vector<double>>& T, double x, double y) {
   int i = 0, j = 0;
   double tx = 0, ty = 0;
   Locate(x, tb.x.front(), tb.x_step, kNumX, i, tx);
   Locate(y, tb.y.front(), tb.y_step, kNumY, j, ty);
-  return (1 - tx) * (1 - ty) * T[i][j] + tx * (1 - ty) * T[i + 1][j] +
-         (1 - tx) * ty * T[i][j + 1] + tx * ty * T[i + 1][j + 1];
+  return (1 - tx) * (1 - ty) * T[i][j] + tx * (1 - ty) * T[i + 1][j] + (1 - tx) * ty * T[i][j + 1] +
+         tx * ty * T[i + 1][j + 1];
 }
 
 Forces EvaluateLegacy(const Table& tb, double DX, double DY, FixArithmetic fix) {
@@ -207,11 +199,11 @@ Forces EvaluateLegacy(const Table& tb, double DX, double DY, FixArithmetic fix) 
   const int K = 24 - I;  // seed line 5022: mirror index, X(K) = -X(I)
   const auto& Z = tb.Z;
   const auto& W = tb.W;
-  const double DELX = DX - tb.x[I - 1];          // seed line 5023 (not divided by 0.1)
+  const double DELX = DX - tb.x[I - 1];             // seed line 5023 (not divided by 0.1)
   const double DELY = std::fabs(DY) - tb.y[J - 1];  // seed line 5024 (not divided by 0.02)
-  const double DELK = -DX - tb.x[K - 1];         // seed line 5025, minus restored (S2)
-  if (I == 23 || J == 16) {                      // seed line 5026 -> label 2
-    f.YY1 = LegacyAt(Z, I, J) * 1e-5;            // seed lines 5042-5045
+  const double DELK = -DX - tb.x[K - 1];            // seed line 5025, minus restored (S2)
+  if (I == 23 || J == 16) {                         // seed line 5026 -> label 2
+    f.YY1 = LegacyAt(Z, I, J) * 1e-5;               // seed lines 5042-5045
     f.YY2 = -LegacyAt(Z, K, J) * 1e-5;
     f.YN1 = LegacyAt(W, I, J) * 1e-5;
     f.YN2 = -LegacyAt(W, K, J) * 1e-5;
@@ -225,7 +217,7 @@ Forces EvaluateLegacy(const Table& tb, double DX, double DY, FixArithmetic fix) 
                          DELY * (LegacyAt(W, I, J + 1) - LegacyAt(W, I, J));
     const double DYND2 = DELK * (LegacyAt(W, K + 1, J) - LegacyAt(W, K, J)) +
                          DELY * (LegacyAt(W, K, J + 1) - LegacyAt(W, K, J));
-    f.YY1 = (LegacyAt(Z, I, J) + DYD1) * 1e-5;   // seed lines 5031-5034
+    f.YY1 = (LegacyAt(Z, I, J) + DYD1) * 1e-5;  // seed lines 5031-5034
     f.YY2 = -(LegacyAt(Z, K, J) + DYD2) * 1e-5;
     f.YN1 = (LegacyAt(W, I, J) + DYND1) * 1e-5;
     f.YN2 = -(LegacyAt(W, K, J) + DYND2) * 1e-5;
@@ -284,8 +276,7 @@ LegacyIndex LegacyCell(const Table& tb, double DX, double DY, FixArithmetic fix)
   return c;
 }
 
-Table LoadTables(const std::string& y_csv, const std::string& n_csv, Grid grid,
-                 double length_ft) {
+Table LoadTables(const std::string& y_csv, const std::string& n_csv, Grid grid, double length_ft) {
   if (!(std::isfinite(length_ft) && length_ft > 0))
     throw std::invalid_argument("slopes: length_ft must be a positive number of feet");
   Table t;
@@ -313,8 +304,7 @@ Table LoadTables(const std::string& y_csv, const std::string& n_csv, Grid grid,
   return t;
 }
 
-Forces Evaluate(const Table& table, Interp interp, double ADX, double ADY,
-                FixArithmetic fix) {
+Forces Evaluate(const Table& table, Interp interp, double ADX, double ADY, FixArithmetic fix) {
   if (interp == Interp::kLegacy) return EvaluateLegacy(table, ADX, ADY, fix);
   return EvaluateBilinear(table, ADX, ADY);
 }
@@ -336,8 +326,7 @@ std::vector<UncertainCell> LoadUncertainCells(const std::string& csv) {
     } else if (t == "N_moment_W") {
       u.table = 'W';
     } else {
-      Fail(csv, row.line, "table", "'" + t + "' is not a SLOPES table",
-           "allowed: Y_force_Z, N_moment_W");
+      Fail(csv, row.line, "table", "'" + t + "' is not a SLOPES table", "allowed: Y_force_Z, N_moment_W");
     }
     u.I = f.Integer(row, cI, 1, kNumX);
     u.J = f.Integer(row, cJ, 1, kNumY);

@@ -42,22 +42,22 @@ enum class Interp {
 // Arithmetic used to emulate the single-precision FIX of the index computation in
 // legacy mode (README.md, decision S9). Only the two index quotients use it.
 enum class FixArithmetic {
-  kIbm360,     // IBM System/360 short hexadecimal floating point, truncating (default)
-  kIeeeSingle, // IEEE-754 binary32, round to nearest (a modern Fortran REAL)
+  kIbm360,      // IBM System/360 short hexadecimal floating point, truncating (default)
+  kIeeeSingle,  // IEEE-754 binary32, round to nearest (a modern Fortran REAL)
 };
 
-constexpr int kNumX = 23;  // I = 1..23 (DX)
-constexpr int kNumY = 16;  // J = 1..16 (DY)
+constexpr int kNumX = 23;                  // I = 1..23 (DX)
+constexpr int kNumY = 16;                  // J = 1..16 (DY)
 constexpr double kThesisLengthFt = 527.8;  // seed lines 78, 309
 
 struct Table {
-  std::vector<double> x, y;              // node positions [L]: x[I-1] = X(I), y[J-1] = Y(J)
-  std::vector<std::vector<double>> Z, W; // Z[I-1][J-1], W[I-1][J-1] in units of 1e-5
+  std::vector<double> x, y;               // node positions [L]: x[I-1] = X(I), y[J-1] = Y(J)
+  std::vector<std::vector<double>> Z, W;  // Z[I-1][J-1], W[I-1][J-1] in units of 1e-5
   Grid grid = Grid::kCoded;
-  double length_ft = kThesisLengthFt;    // ship length used by the physical grid [ft]
-  double x_step = 0.1, y_step = 0.02;    // node spacing [L]
-  double dy_cutoff = 0.4734;             // |ADY| >= dy_cutoff gives zero   [L] (seed 5015)
-  double dx_cutoff = 1.15;               // |ADX| >  dx_cutoff gives zero   [L] (seed 5016)
+  double length_ft = kThesisLengthFt;  // ship length used by the physical grid [ft]
+  double x_step = 0.1, y_step = 0.02;  // node spacing [L]
+  double dy_cutoff = 0.4734;           // |ADY| >= dy_cutoff gives zero   [L] (seed 5015)
+  double dx_cutoff = 1.15;             // |ADX| >  dx_cutoff gives zero   [L] (seed 5016)
 };
 
 // Reads the Z (lateral force) and W (yaw moment) tables and builds the grid.
@@ -91,8 +91,8 @@ int FixQuotient(double x, double x0, double step, FixArithmetic fix);
 
 // One row of slopes_uncertain_cells.csv (cells not taken verbatim from the OCR).
 struct UncertainCell {
-  char table = 'Z';   // 'Z' (Y force) or 'W' (N moment)
-  int I = 0, J = 0;   // 1-based
+  char table = 'Z';       // 'Z' (Y force) or 'W' (N moment)
+  int I = 0, J = 0;       // 1-based
   double value_used = 0;  // the value the table holds (units of 1e-5)
   std::string category;
 };

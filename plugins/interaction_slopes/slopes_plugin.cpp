@@ -24,7 +24,7 @@ class SlopesInteraction : public InteractionModel {
   PairForces Calc(double, const VesselInfo& a, const VesselInfo& b) const override {
     double ADX = 0, ADY = 0;
     Trans(a.kin.psi, b.kin.x - a.kin.x, b.kin.y - a.kin.y, ADX, ADY);  // CALL TRANS(YAW1,DX,DY,ADX,ADY)
-    if (!sc_.enabled) {  // the thesis, untouched
+    if (!sc_.enabled) {                                                // the thesis, untouched
       const Forces f = Evaluate(t_, interp_, ADX, ADY, fix_);
       PairForces p;
       p.Yb = f.YY2;  // IF12 = KA1*D2 + YY2 (seed 6970)
@@ -56,9 +56,11 @@ class SlopesInteraction : public InteractionModel {
 };
 
 std::unique_ptr<InteractionModel> Make(const ConfigNode& n, const BuildContext& ctx) {
-  const Grid grid = n.Choice("grid", {"coded", "physical"}, "coded") == "coded" ? Grid::kCoded : Grid::kPhysical;
-  const Interp interp =
-      n.Choice("interpolation", {"legacy", "bilinear"}, "legacy") == "legacy" ? Interp::kLegacy : Interp::kBilinear;
+  const Grid grid =
+      n.Choice("grid", {"coded", "physical"}, "coded") == "coded" ? Grid::kCoded : Grid::kPhysical;
+  const Interp interp = n.Choice("interpolation", {"legacy", "bilinear"}, "legacy") == "legacy"
+                            ? Interp::kLegacy
+                            : Interp::kBilinear;
   const FixArithmetic fix = n.Choice("fix_arithmetic", {"ibm360", "ieee_single"}, "ibm360") == "ibm360"
                                 ? FixArithmetic::kIbm360
                                 : FixArithmetic::kIeeeSingle;

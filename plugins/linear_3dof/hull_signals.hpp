@@ -11,17 +11,17 @@
 namespace helmsman {
 
 struct ThesisHullSignals {
-  static constexpr const char* kRudder = "rudder_rad";                  // rad, delta fed to the hull
-  static constexpr const char* kSpeedSet = "surge_speed_set";           // 1 when a plant sets the speed
-  static constexpr const char* kSpeedU = "surge_speed_u";               // u1, the speed it sets
-  static constexpr const char* kSpeedOffset = "surge_speed_offset";     // u1, added to the surge speed
-  static constexpr const char* kEqX = "rudder_equivalent_X";            // rad, times the hull's X_delta
-  static constexpr const char* kEqY = "rudder_equivalent_Y";            // rad, times Y_delta
-  static constexpr const char* kEqN = "rudder_equivalent_N";            // rad, times N_delta
+  static constexpr const char* kRudder = "rudder_rad";               // rad, delta fed to the hull
+  static constexpr const char* kSpeedSet = "surge_speed_set";        // 1 when a plant sets the speed
+  static constexpr const char* kSpeedU = "surge_speed_u";            // u1, the speed it sets
+  static constexpr const char* kSpeedOffset = "surge_speed_offset";  // u1, added to the surge speed
+  static constexpr const char* kEqX = "rudder_equivalent_X";         // rad, times the hull's X_delta
+  static constexpr const char* kEqY = "rudder_equivalent_Y";         // rad, times Y_delta
+  static constexpr const char* kEqN = "rudder_equivalent_N";         // rad, times N_delta
 
   static std::vector<ChannelSpec> Specs() {
-    return {{kRudder, "rad", 0.0},  {kSpeedSet, "1", 0.0}, {kSpeedU, "u1", 0.0}, {kSpeedOffset, "u1", 0.0},
-            {kEqX, "rad", 0.0},     {kEqY, "rad", 0.0},    {kEqN, "rad", 0.0}};
+    return {{kRudder, "rad", 0.0}, {kSpeedSet, "1", 0.0}, {kSpeedU, "u1", 0.0}, {kSpeedOffset, "u1", 0.0},
+            {kEqX, "rad", 0.0},    {kEqY, "rad", 0.0},    {kEqN, "rad", 0.0}};
   }
   void Connect(const ChannelMap& m) {
     rudder = m.Signal(kRudder);
@@ -36,7 +36,9 @@ struct ThesisHullSignals {
   // The hydrodynamic surge speed: the plant's, if one sets it, else the state.
   double WaterSpeed(const double* x, const VesselSignals& s) const { return SpeedSet(s) ? s[speed_u] : x[3]; }
   // The kinematic surge speed the world sees: plus the offset (waves after the integrator).
-  double Effective(const double* x, const VesselSignals& s) const { return WaterSpeed(x, s) + s[speed_offset]; }
+  double Effective(const double* x, const VesselSignals& s) const {
+    return WaterSpeed(x, s) + s[speed_offset];
+  }
 
   std::size_t rudder = 0, speed_set = 0, speed_u = 0, speed_offset = 0, eq_X = 0, eq_Y = 0, eq_N = 0;
 };

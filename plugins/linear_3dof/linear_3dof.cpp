@@ -22,15 +22,27 @@ Coefficients ReadCoefficients(const ConfigNode& c) {
   k.Nrdot_minus_Iz = c.Number("Nrdot_minus_Iz");
   k.Ndelta = c.Number("Ndelta");
   k.u0 = c.Number("u0");
-  if (k.Xudot_minus_m >= 0) c.Child("Xudot_minus_m").Fail("must be negative (added mass plus mass)", "SNAME sign: X_udot - m < 0");
+  if (k.Xudot_minus_m >= 0)
+    c.Child("Xudot_minus_m").Fail("must be negative (added mass plus mass)", "SNAME sign: X_udot - m < 0");
   return k;
 }
 
 CodeForm::CodeForm(const Coefficients& c)
-    : A11(-c.Yvdot_minus_m), B11(-c.Yv), A21(-c.Yrdot), B21(-c.Yr_minus_mu),
-      A12(-c.Nvdot), B12(-c.Nv), A22(-c.Nrdot_minus_Iz), B22(-c.Nr),
-      A33(-c.Xudot_minus_m), B33(-c.Xu), KA1(c.Ydelta), KB1(c.Ndelta), KC1(c.Xdelta),
-      NC(-c.Xu * c.u0), D(A11 * A22 - A12 * A21) {}
+    : A11(-c.Yvdot_minus_m),
+      B11(-c.Yv),
+      A21(-c.Yrdot),
+      B21(-c.Yr_minus_mu),
+      A12(-c.Nvdot),
+      B12(-c.Nv),
+      A22(-c.Nrdot_minus_Iz),
+      B22(-c.Nr),
+      A33(-c.Xudot_minus_m),
+      B33(-c.Xu),
+      KA1(c.Ydelta),
+      KB1(c.Ndelta),
+      KC1(c.Xdelta),
+      NC(-c.Xu * c.u0),
+      D(A11 * A22 - A12 * A21) {}
 
 Linear3Dof::Linear3Dof(const HullContext& ctx) : k_(ReadCoefficients(ctx.data->Child("coefficients"))) {
   geometry_ = ctx.geometry;
@@ -38,7 +50,9 @@ Linear3Dof::Linear3Dof(const HullContext& ctx) : k_(ReadCoefficients(ctx.data->C
   speed_kt_ = ctx.speed_kt;
   time_scale_s_ = ctx.time_scale_s;
   if (!(std::fabs(k_.D) > 0))
-    ctx.data->Child("coefficients").Fail("the sway-yaw mass matrix is singular (A11*A22 - A12*A21 = 0)", "check Yvdot_minus_m, Yrdot, Nvdot, Nrdot_minus_Iz");
+    ctx.data->Child("coefficients")
+        .Fail("the sway-yaw mass matrix is singular (A11*A22 - A12*A21 = 0)",
+              "check Yvdot_minus_m, Yrdot, Nvdot, Nrdot_minus_Iz");
 }
 
 std::vector<StateSpec> Linear3Dof::States() const {
@@ -73,8 +87,9 @@ void Linear3Dof::Derivatives(double, const double* x, const VesselSignals& s, do
 
 namespace {
 void Register(Registry& r) {
-  r.AddHull("linear_3dof", [](const HullContext& c) { return std::make_unique<Linear3Dof>(c); },
-            "linearised 3-DOF hull (Uhrin 1976 ch. II.A), SNAME prime coefficients from the hull YAML");
+  r.AddHull(
+      "linear_3dof", [](const HullContext& c) { return std::make_unique<Linear3Dof>(c); },
+      "linearised 3-DOF hull (Uhrin 1976 ch. II.A), SNAME prime coefficients from the hull YAML");
 }
 }  // namespace
 

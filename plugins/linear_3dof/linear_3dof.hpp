@@ -30,7 +30,9 @@ class Linear3Dof : public Hull {
   void Derivatives(double T, const double* x, const VesselSignals& s, double* dxdT) const override;
   std::vector<ChannelSpec> SignalsRead() const override { return ThesisHullSignals::Specs(); }
   void Connect(const ChannelMap& m) override { sig_.Connect(m); }
-  double EffectiveSpeed(const double* x, const VesselSignals& s) const override { return sig_.Effective(x, s); }
+  double EffectiveSpeed(const double* x, const VesselSignals& s) const override {
+    return sig_.Effective(x, s);
+  }
   Columns RecordColumns() const override { return {{"rudder_deg"}}; }
   void Record(const double*, const VesselSignals& s, double* out) const override {
     out[0] = s[sig_.rudder] * (180.0 / 3.14159265358979323846);

@@ -33,15 +33,15 @@ double YawRate(const GuidanceContext& c) { return c.world.vessels[c.controlled].
 
 struct ManoeuvreMemory : RunMemory {
   bool executed = false;
-  double psi0 = 0;          // heading at execute, rad
-  double chi_deg = 0;       // heading change in the turn direction, deg
-  double phase = 0;         // law-specific: 0 approach, 1.. manoeuvre phases
-  double count = 0;         // law-specific counter (reversals, spiral step)
-  double rudder_cmd = 0;    // the command written, deg
-  double r_last = 0;        // pull_out: yaw rate at the last sample
-  double steady_since = -1; // pull_out: T since which the yaw rate has been steady
-  double t_release = NAN;   // pull_out: T of the release to amidships
-  double r_release = NAN;   // pull_out: yaw rate at the release
+  double psi0 = 0;           // heading at execute, rad
+  double chi_deg = 0;        // heading change in the turn direction, deg
+  double phase = 0;          // law-specific: 0 approach, 1.. manoeuvre phases
+  double count = 0;          // law-specific counter (reversals, spiral step)
+  double rudder_cmd = 0;     // the command written, deg
+  double r_last = 0;         // pull_out: yaw rate at the last sample
+  double steady_since = -1;  // pull_out: T since which the yaw rate has been steady
+  double t_release = NAN;    // pull_out: T of the release to amidships
+  double r_release = NAN;    // pull_out: yaw rate at the release
 };
 
 // Shared: execute detection and heading change.
@@ -136,7 +136,7 @@ class Zigzag : public LawBase {
       m.phase = 0;
       m.rudder_cmd = 0;
     } else if (m.phase == 0) {
-      m.phase = 1;          // dir = +1
+      m.phase = 1;  // dir = +1
       m.rudder_cmd = -s_ * delta_;
     } else if (m.phase == 1 || m.phase == -1) {
       const double dir = m.phase;
@@ -269,10 +269,9 @@ std::unique_ptr<GuidanceLaw> MakePullOut(const ConfigNode& p, const BuildContext
   const double min_hold = p.Number("min_hold_T", 10.0, 0.0, INFINITY);
   const double hold = p.Number("hold_T", 40.0, 0.0, INFINITY);
   if (hold < min_hold) p.Child("hold_T").Fail("must be >= min_hold_T", "");
-  auto law = std::make_unique<PullOut>(p.Number("rudder_deg", 20.0, 0.0, 90.0), SideSign(p),
-                                       p.Number("start_T", 2.0, 0.0, INFINITY), min_hold, hold,
-                                       p.Number("steady_tol", 0.002, 0.0, 1.0),
-                                       p.Number("steady_window_T", 2.0, 0.0, INFINITY));
+  auto law = std::make_unique<PullOut>(
+      p.Number("rudder_deg", 20.0, 0.0, 90.0), SideSign(p), p.Number("start_T", 2.0, 0.0, INFINITY), min_hold,
+      hold, p.Number("steady_tol", 0.002, 0.0, 1.0), p.Number("steady_window_T", 2.0, 0.0, INFINITY));
   law->Configure(p);
   return law;
 }

@@ -11,8 +11,8 @@ namespace {
 // One polynomial term of a hull force, written dimensionally:
 //   U^2 * c v'^a r'^b = c L^b v^a r^b U^k,  k = 2 - a - b,  U = sqrt(u^2 + v^2).
 // Adds the value to *f and its gradient w.r.t. (u, v, r) to *g. Requires U > 0.
-void AddTerm(double c, int a, int b, double L, double u, double v, double r, double U,
-             double* f, Eigen::RowVector3d* g) {
+void AddTerm(double c, int a, int b, double L, double u, double v, double r, double U, double* f,
+             Eigen::RowVector3d* g) {
   const int k = 2 - a - b;
   const double Lb = std::pow(L, b);
   const double va = std::pow(v, a), rb = std::pow(r, b), Uk = std::pow(U, k);
@@ -114,8 +114,8 @@ Eigen::Matrix3d MassMatrix(const HullParams& p) {
 // M a = b with b = (X + (m + m_y) v_m r + x_G m r^2,
 //                   Y - (m + m_x) u r,
 //                   N - x_G m u r)   (digest "Motion equations", terms moved right).
-Eigen::Vector3d Accelerations(const HullParams& p, double u, double v_m, double r,
-                              double X_total, double Y_total, double N_total) {
+Eigen::Vector3d Accelerations(const HullParams& p, double u, double v_m, double r, double X_total,
+                              double Y_total, double N_total) {
   const HullMasses h = Masses(p);
   Eigen::Vector3d b;
   b(0) = X_total + (h.m + h.m_y) * v_m * r + p.x_G * h.m * r * r;

@@ -13,12 +13,12 @@ namespace helmsman {
 namespace mmg {
 
 struct HullParams {
-  double L = 7.00;      // length between perpendiculars L_pp [m]
-  double B = 1.27;      // breadth [m] (documentation only; not in the force model)
-  double d = 0.46;      // draught [m]
-  double volume = 3.27; // displacement volume nabla [m^3]
-  double rho = 1025.0;  // water density [kg/m^3]
-  double x_G = 0.25;    // longitudinal centre of gravity, forward of midship [m]
+  double L = 7.00;       // length between perpendiculars L_pp [m]
+  double B = 1.27;       // breadth [m] (documentation only; not in the force model)
+  double d = 0.46;       // draught [m]
+  double volume = 3.27;  // displacement volume nabla [m^3]
+  double rho = 1025.0;   // water density [kg/m^3]
+  double x_G = 0.25;     // longitudinal centre of gravity, forward of midship [m]
   // Nondimensional added masses: masses / ((1/2) rho L^2 d), J_z / ((1/2) rho L^4 d).
   double m_x_p = 0.022, m_y_p = 0.223, J_z_p = 0.011;
   // Yaw moment of inertia about G [kg m^2]; <= 0 means the digest default m (0.25 L)^2.
@@ -27,11 +27,10 @@ struct HullParams {
   double R0_p = 0.022;
   double X_vv_p = -0.040, X_vr_p = 0.002, X_rr_p = 0.011, X_vvvv_p = 0.771;
   // Sway: Y_H' = Y_v' v' + Y_r' r' + Y_vvv' v'^3 + Y_vvr' v'^2 r' + Y_vrr' v' r'^2 + Y_rrr' r'^3
-  double Y_v_p = -0.315, Y_r_p = 0.083, Y_vvv_p = -1.607, Y_vvr_p = 0.379,
-         Y_vrr_p = -0.391, Y_rrr_p = 0.008;
+  double Y_v_p = -0.315, Y_r_p = 0.083, Y_vvv_p = -1.607, Y_vvr_p = 0.379, Y_vrr_p = -0.391, Y_rrr_p = 0.008;
   // Yaw: N_H' with the same monomials as Y_H'
-  double N_v_p = -0.137, N_r_p = -0.049, N_vvv_p = -0.030, N_vvr_p = -0.294,
-         N_vrr_p = 0.055, N_rrr_p = -0.013;
+  double N_v_p = -0.137, N_r_p = -0.049, N_vvv_p = -0.030, N_vvr_p = -0.294, N_vrr_p = 0.055,
+         N_rrr_p = -0.013;
 };
 
 // Dimensional masses [kg] and inertias [kg m^2] derived from HullParams.
@@ -71,8 +70,8 @@ Eigen::Matrix3d MassMatrix(const HullParams& p);
 //   (m + m_y) dv_m/dt + (m + m_x) u r + x_G m dr/dt         = Y_total
 //   (I_zG + x_G^2 m + J_z) dr/dt + x_G m (dv_m/dt + u r)    = N_total
 // X_total = X_H + X_R + X_P, Y_total = Y_H + Y_R, N_total = N_H + N_R (moments about midship).
-Eigen::Vector3d Accelerations(const HullParams& p, double u, double v_m, double r,
-                              double X_total, double Y_total, double N_total);
+Eigen::Vector3d Accelerations(const HullParams& p, double u, double v_m, double r, double X_total,
+                              double Y_total, double N_total);
 
 }  // namespace mmg
 }  // namespace helmsman

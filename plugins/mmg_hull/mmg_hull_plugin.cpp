@@ -29,10 +29,12 @@ HullParams ReadHull(const ConfigNode& h) {
   p.J_z_p = h.Number("J_z_p", 0.0, 10.0);
   p.I_zG = h.Number("I_zG", -1.0, -1.0, 1e20);  // default: m (0.25 L)^2
   p.R0_p = h.Number("R0_p", -1.0, 1.0);
-  double* xs[] = {&p.X_vv_p, &p.X_vr_p, &p.X_rr_p, &p.X_vvvv_p, &p.Y_v_p,   &p.Y_r_p,   &p.Y_vvv_p, &p.Y_vvr_p,
-                  &p.Y_vrr_p, &p.Y_rrr_p, &p.N_v_p, &p.N_r_p,   &p.N_vvv_p, &p.N_vvr_p, &p.N_vrr_p, &p.N_rrr_p};
-  const char* names[] = {"X_vv_p", "X_vr_p", "X_rr_p", "X_vvvv_p", "Y_v_p",   "Y_r_p",   "Y_vvv_p", "Y_vvr_p",
-                         "Y_vrr_p", "Y_rrr_p", "N_v_p", "N_r_p",   "N_vvv_p", "N_vvr_p", "N_vrr_p", "N_rrr_p"};
+  double* xs[] = {&p.X_vv_p,  &p.X_vr_p,  &p.X_rr_p,  &p.X_vvvv_p, &p.Y_v_p, &p.Y_r_p,
+                  &p.Y_vvv_p, &p.Y_vvr_p, &p.Y_vrr_p, &p.Y_rrr_p,  &p.N_v_p, &p.N_r_p,
+                  &p.N_vvv_p, &p.N_vvr_p, &p.N_vrr_p, &p.N_rrr_p};
+  const char* names[] = {"X_vv_p",  "X_vr_p",  "X_rr_p",  "X_vvvv_p", "Y_v_p", "Y_r_p",
+                         "Y_vvv_p", "Y_vvr_p", "Y_vrr_p", "Y_rrr_p",  "N_v_p", "N_r_p",
+                         "N_vvv_p", "N_vvr_p", "N_vrr_p", "N_rrr_p"};
   for (int i = 0; i < 16; ++i) *xs[i] = h.Number(names[i], -100.0, 100.0);
   return p;
 }
@@ -47,7 +49,8 @@ class Mmg3Dof : public Hull {
     L_ = length_m();
     U0_ = speed_m_s();
     if (std::fabs(p_.L - L_) > 1e-9 * L_)
-      ctx.data->Child("hull").Child("L").Fail("L = " + FormatNumber(p_.L, 10) + " m differs from the normalisation length " +
+      ctx.data->Child("hull").Child("L").Fail("L = " + FormatNumber(p_.L, 10) +
+                                                  " m differs from the normalisation length " +
                                                   FormatNumber(L_, 10) + " m",
                                               "make them equal");
     ctx.data->Optional<double>("scale", 1.0);  // documentation: model scale
@@ -57,7 +60,8 @@ class Mmg3Dof : public Hull {
       const PropellerParams pp = ReadPropeller(d.Child("propeller"), p_.L, p_.rho);
       if (d.Has("rudder")) ReadRudder(d.Child("rudder"), p_.L, p_.rho, pp.D_P);
     } else if (d.Has("rudder")) {
-      d.Child("rudder").Fail("the MMG rudder needs the propeller's data (its inflow)", "add a 'propeller:' section");
+      d.Child("rudder").Fail("the MMG rudder needs the propeller's data (its inflow)",
+                             "add a 'propeller:' section");
     }
     if (d.Has("steering")) ReadSteering(d.Child("steering"));
   }
@@ -95,8 +99,9 @@ class Mmg3Dof : public Hull {
 };
 
 void Register(Registry& r) {
-  r.AddHull("mmg_3dof", [](const HullContext& c) { return std::make_unique<Mmg3Dof>(c); },
-            "MMG standard method hull (Yasukawa & Yoshimura 2015): surge-sway-yaw about midship, SI forces");
+  r.AddHull(
+      "mmg_3dof", [](const HullContext& c) { return std::make_unique<Mmg3Dof>(c); },
+      "MMG standard method hull (Yasukawa & Yoshimura 2015): surge-sway-yaw about midship, SI forces");
 }
 
 }  // namespace

@@ -6,8 +6,7 @@
 namespace helmsman {
 namespace mmg {
 
-PropellerStateResult PropellerState(const PropellerParams& p, double u, double v_m, double r,
-                                    double n_P) {
+PropellerStateResult PropellerState(const PropellerParams& p, double u, double v_m, double r, double n_P) {
   PropellerStateResult s;
   const double U = std::sqrt(u * u + v_m * v_m);
   // beta = atan2(-v_m, u); r' = r L / U; beta_P = beta - x_P' r' (0 at U == 0, where the

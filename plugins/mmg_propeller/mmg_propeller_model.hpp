@@ -11,16 +11,16 @@ namespace helmsman {
 namespace mmg {
 
 struct PropellerParams {
-  double D_P = 0.216;   // propeller diameter [m]
-  double t_P = 0.220;   // thrust deduction factor [-]
-  double w_P0 = 0.40;   // wake fraction at propeller position in straight run [-]
-  double x_P_p = -0.48; // longitudinal propeller position x_P / L [-] (NOT -0.65/-0.69)
+  double D_P = 0.216;    // propeller diameter [m]
+  double t_P = 0.220;    // thrust deduction factor [-]
+  double w_P0 = 0.40;    // wake fraction at propeller position in straight run [-]
+  double x_P_p = -0.48;  // longitudinal propeller position x_P / L [-] (NOT -0.65/-0.69)
   double k0 = 0.2931, k1 = -0.2753, k2 = -0.1385;  // K_T(J) = k0 + k1 J + k2 J^2 [-]
-  double C1 = 2.0;      // wake-change coefficient C_1 [-]
-  double C2_pos = 1.6;  // C_2 for beta_P > 0 [-]
-  double C2_neg = 1.1;  // C_2 for beta_P <= 0 [-]
-  double rho = 1025.0;  // water density [kg/m^3]
-  double L = 7.00;      // ship length L_pp, for r' = r L / U [m]
+  double C1 = 2.0;                                 // wake-change coefficient C_1 [-]
+  double C2_pos = 1.6;                             // C_2 for beta_P > 0 [-]
+  double C2_neg = 1.1;                             // C_2 for beta_P <= 0 [-]
+  double rho = 1025.0;                             // water density [kg/m^3]
+  double L = 7.00;                                 // ship length L_pp, for r' = r L / U [m]
 };
 
 struct PropellerStateResult {
@@ -40,8 +40,7 @@ struct PropellerStateResult {
 // T = rho n_P^2 D_P^4 K_T,  X_P = (1 - t_P) T             (digest "Propeller")
 // n_P == 0: J_P is undefined; the propeller makes no thrust, and the result reports
 // J_P = 0, K_T = 0, T = X_P = 0 (beta_P and w_P are still computed).
-PropellerStateResult PropellerState(const PropellerParams& p, double u, double v_m, double r,
-                                    double n_P);
+PropellerStateResult PropellerState(const PropellerParams& p, double u, double v_m, double r, double n_P);
 
 }  // namespace mmg
 }  // namespace helmsman

@@ -16,15 +16,25 @@ namespace {
 
 class MmgPropeller : public Actuator {
  public:
-  MmgPropeller(PropellerParams p, std::string id, std::string command, double tau_T, double L, double U0, double fu)
-      : p_(p), id_(std::move(id)), command_(std::move(command)), tau_T_(tau_T), L_(L), U0_(U0), force_unit_(fu) {}
+  MmgPropeller(PropellerParams p, std::string id, std::string command, double tau_T, double L, double U0,
+               double fu)
+      : p_(p),
+        id_(std::move(id)),
+        command_(std::move(command)),
+        tau_T_(tau_T),
+        L_(L),
+        U0_(U0),
+        force_unit_(fu) {}
   std::vector<StateSpec> States() const override {
     if (tau_T_ > 0) return {{"n_rps", 0.0, "rps"}};
     return {};
   }
   std::vector<ChannelSpec> CommandsRead() const override { return {{command_, "rps", 0.0, true}}; }
   std::vector<ChannelSpec> SignalsWritten() const override {
-    return {{id_ + ".n_rps", "rps", 0.0}, {id_ + ".w_P", "1", 0.0}, {id_ + ".J_P", "1", 0.0}, {id_ + ".K_T", "1", 0.0}};
+    return {{id_ + ".n_rps", "rps", 0.0},
+            {id_ + ".w_P", "1", 0.0},
+            {id_ + ".J_P", "1", 0.0},
+            {id_ + ".K_T", "1", 0.0}};
   }
   void Connect(const ChannelMap& m) override {
     cmd_ = m.Command(command_);
@@ -64,17 +74,20 @@ class MmgPropeller : public Actuator {
 };
 
 std::unique_ptr<Actuator> Make(const ConfigNode& c, const BuildContext& ctx) {
-  if (!ctx.hull || !ctx.hull_data) c.Fail("mmg_propeller belongs to a vessel", "list it under a vessel's actuators");
+  if (!ctx.hull || !ctx.hull_data)
+    c.Fail("mmg_propeller belongs to a vessel", "list it under a vessel's actuators");
   const std::string section = c.Optional<std::string>("hull_data", "propeller");
   if (!ctx.hull_data->Has(section))
-    c.Fail("the hull file has no '" + section + "' section", "give the propeller data there (plugins/mmg_propeller/README.md)");
+    c.Fail("the hull file has no '" + section + "' section",
+           "give the propeller data there (plugins/mmg_propeller/README.md)");
   const double L = ctx.hull->length_m(), U0 = ctx.hull->speed_m_s();
   const double rho = ctx.hull_data->Child("hull").Number("rho", 1025.0, 1.0, 1e4);
   const PropellerParams p = ReadPropeller(ctx.hull_data->Child(section), L, rho);
   const double tau_s = c.Number("shaft_time_constant_s", 0.0, 0.0, 1e6);
   const double tau_T = tau_s / ctx.time_scale_s;
   if (tau_s > 0 && ctx.dt_T > 2 * tau_T)  // explicit integrators: stable for h < 2 tau
-    c.Child("shaft_time_constant_s").Fail("less than half the integration step", "use a smaller dt or a longer time constant");
+    c.Child("shaft_time_constant_s")
+        .Fail("less than half the integration step", "use a smaller dt or a longer time constant");
   return std::make_unique<MmgPropeller>(p, c.Optional<std::string>("id", "mmg_propeller"),
                                         c.Optional<std::string>("command", "propeller_rps"), tau_T, L, U0,
                                         ctx.hull->force_unit_N());
@@ -82,7 +95,8 @@ std::unique_ptr<Actuator> Make(const ConfigNode& c, const BuildContext& ctx) {
 
 void Register(Registry& r) {
   r.Add<Actuator>("mmg_propeller", &Make,
-                  "MMG propeller: K_T(J) thrust, t_P, wake with drift correction; rps command (Yasukawa & Yoshimura 2015)");
+                  "MMG propeller: K_T(J) thrust, t_P, wake with drift correction; rps command (Yasukawa & "
+                  "Yoshimura 2015)");
 }
 
 }  // namespace

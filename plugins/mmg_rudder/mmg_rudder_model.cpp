@@ -12,8 +12,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // Everything after u_R: v_R, U_R, alpha_R, F_N, X_R, Y_R, N_R (digest "Rudder").
-RudderForcesResult Finish(const RudderParams& p, double u, double v_m, double r, double delta,
-                          double u_R) {
+RudderForcesResult Finish(const RudderParams& p, double u, double v_m, double r, double delta, double u_R) {
   RudderForcesResult f;
   f.u_R = u_R;
   const double U = std::sqrt(u * u + v_m * v_m);
@@ -27,8 +26,8 @@ RudderForcesResult Finish(const RudderParams& p, double u, double v_m, double r,
   // U_R = sqrt(u_R^2 + v_R^2)
   f.U_R = std::sqrt(f.u_R * f.u_R + f.v_R * f.v_R);
   // alpha_R = delta - atan(v_R / u_R); at u_R == 0 the limit +-pi/2 (0 if v_R == 0 too)
-  const double inflow = f.u_R != 0.0 ? std::atan(f.v_R / f.u_R)
-                                     : (f.v_R > 0.0 ? 0.5 * kPi : (f.v_R < 0.0 ? -0.5 * kPi : 0.0));
+  const double inflow =
+      f.u_R != 0.0 ? std::atan(f.v_R / f.u_R) : (f.v_R > 0.0 ? 0.5 * kPi : (f.v_R < 0.0 ? -0.5 * kPi : 0.0));
   f.alpha_R = delta - inflow;
   // F_N = (1/2) rho A_R U_R^2 f_alpha sin(alpha_R)
   f.F_N = 0.5 * p.rho * p.A_R * f.U_R * f.U_R * p.f_alpha * std::sin(f.alpha_R);
@@ -42,8 +41,8 @@ RudderForcesResult Finish(const RudderParams& p, double u, double v_m, double r,
 
 }  // namespace
 
-RudderForcesResult RudderForces(const RudderParams& p, double u, double v_m, double r,
-                                double delta_rad, double w_P, double J_P, double K_T) {
+RudderForcesResult RudderForces(const RudderParams& p, double u, double v_m, double r, double delta_rad,
+                                double w_P, double J_P, double K_T) {
   const double eta = p.D_P / p.H_R;
   const double u_P = u * (1.0 - w_P);
   // s = sqrt(1 + 8 K_T / (pi J_P^2)); 1 for J_P == 0 (propeller stopped, header)

@@ -12,32 +12,32 @@ namespace helmsman {
 namespace mmg {
 
 struct RudderParams {
-  double A_R = 0.0539;     // rudder area (movable part) [m^2]
-  double H_R = 0.345;      // rudder span [m]
-  double D_P = 0.216;      // propeller diameter, for eta = D_P / H_R [m]
-  double t_R = 0.387;      // steering resistance deduction factor [-]
-  double a_H = 0.312;      // rudder force increase factor [-]
-  double x_H_p = -0.464;   // position of the additional lateral force x_H / L [-]
-  double x_R_p = -0.500;   // rudder position x_R / L [-]
-  double l_R_p = -0.710;   // effective longitudinal rudder position l_R / L [-]
-  double epsilon = 1.09;   // wake ratio (1 - w_R) / (1 - w_P) [-]
-  double kappa = 0.50;     // propeller-race coefficient kappa [-]
-  double f_alpha = 2.747;  // rudder lift gradient coefficient [-] (per rad)
+  double A_R = 0.0539;         // rudder area (movable part) [m^2]
+  double H_R = 0.345;          // rudder span [m]
+  double D_P = 0.216;          // propeller diameter, for eta = D_P / H_R [m]
+  double t_R = 0.387;          // steering resistance deduction factor [-]
+  double a_H = 0.312;          // rudder force increase factor [-]
+  double x_H_p = -0.464;       // position of the additional lateral force x_H / L [-]
+  double x_R_p = -0.500;       // rudder position x_R / L [-]
+  double l_R_p = -0.710;       // effective longitudinal rudder position l_R / L [-]
+  double epsilon = 1.09;       // wake ratio (1 - w_R) / (1 - w_P) [-]
+  double kappa = 0.50;         // propeller-race coefficient kappa [-]
+  double f_alpha = 2.747;      // rudder lift gradient coefficient [-] (per rad)
   double gamma_R_pos = 0.640;  // flow straightening coefficient for beta_R > 0 [-]
   double gamma_R_neg = 0.395;  // flow straightening coefficient for beta_R <= 0 [-]
-  double rho = 1025.0;     // water density [kg/m^3]
-  double L = 7.00;         // ship length L_pp [m]
+  double rho = 1025.0;         // water density [kg/m^3]
+  double L = 7.00;             // ship length L_pp [m]
 };
 
 struct RudderForcesResult {
-  double u_R = 0.0;      // longitudinal inflow velocity at the rudder [m/s]
-  double v_R = 0.0;      // lateral inflow velocity at the rudder [m/s]
-  double U_R = 0.0;      // resultant inflow speed sqrt(u_R^2 + v_R^2) [m/s]
-  double beta_R = 0.0;   // effective inflow angle beta - l_R' r' [rad] (0 at U == 0)
-  double alpha_R = 0.0;  // effective rudder angle delta - atan(v_R / u_R) [rad]
-  double F_N = 0.0;      // rudder normal force [N]
+  double u_R = 0.0;             // longitudinal inflow velocity at the rudder [m/s]
+  double v_R = 0.0;             // lateral inflow velocity at the rudder [m/s]
+  double U_R = 0.0;             // resultant inflow speed sqrt(u_R^2 + v_R^2) [m/s]
+  double beta_R = 0.0;          // effective inflow angle beta - l_R' r' [rad] (0 at U == 0)
+  double alpha_R = 0.0;         // effective rudder angle delta - atan(v_R / u_R) [rad]
+  double F_N = 0.0;             // rudder normal force [N]
   double X_R = 0.0, Y_R = 0.0;  // rudder-induced forces [N]
-  double N_R = 0.0;      // rudder-induced yaw moment about midship [N m]
+  double N_R = 0.0;             // rudder-induced yaw moment about midship [N m]
 };
 
 // Digest section "Rudder":
@@ -55,8 +55,8 @@ struct RudderForcesResult {
 // value would be right; for a J-free form valid down to u = 0 use RudderForcesFromRps.
 // The radicand 1 + 8 K_T/(pi J^2) is clamped at 0 (only reachable for K_T < 0, never
 // for the KVLCC2 K_T(J)). w_P, J_P, K_T: from PropellerState.
-RudderForcesResult RudderForces(const RudderParams& p, double u, double v_m, double r,
-                                double delta_rad, double w_P, double J_P, double K_T);
+RudderForcesResult RudderForces(const RudderParams& p, double u, double v_m, double r, double delta_rad,
+                                double w_P, double J_P, double K_T);
 
 // The same model with the race term written without J_P, using
 //   u_P^2 * 8 K_T / (pi J_P^2) = 8 K_T (n_P D_P)^2 / pi   (J_P = u_P / (n_P D_P)):
@@ -76,8 +76,7 @@ RudderForcesResult RudderForcesFromRps(const RudderParams& p, double u, double v
 // exponentially with time constant T_R) without the chattering of a pure bang-bang law.
 // Angles in one unit (rad or deg), rate_max in that unit per second, T_R in seconds > 0.
 // Explicit integrators need a step below ~T_R (Euler is stable for dt < 2 T_R).
-double SteeringRate(double delta, double delta_cmd, double rate_max, double stop,
-                    double T_R = 0.05);
+double SteeringRate(double delta, double delta_cmd, double rate_max, double stop, double T_R = 0.05);
 
 }  // namespace mmg
 }  // namespace helmsman

@@ -31,7 +31,8 @@ class MmgRudder : public Actuator {
     kt_ = m.Signal(prop_ + ".K_T");
   }
   RudderForcesResult Forces(const ActuatorIO& io, const VesselSignals& s) const {
-    return RudderForcesFromRps(p_, io.kin.u * U0_, io.kin.v * U0_, io.kin.r * U0_ / L_, -s[a_], s[w_], s[n_], s[kt_]);
+    return RudderForcesFromRps(p_, io.kin.u * U0_, io.kin.v * U0_, io.kin.r * U0_ / L_, -s[a_], s[w_], s[n_],
+                               s[kt_]);
   }
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
     const RudderForcesResult f = Forces(io, s);
@@ -48,7 +49,8 @@ class MmgRudder : public Actuator {
 };
 
 std::unique_ptr<Actuator> Make(const ConfigNode& c, const BuildContext& ctx) {
-  if (!ctx.hull || !ctx.hull_data) c.Fail("mmg_rudder belongs to a vessel", "list it under a vessel's actuators");
+  if (!ctx.hull || !ctx.hull_data)
+    c.Fail("mmg_rudder belongs to a vessel", "list it under a vessel's actuators");
   const std::string section = c.Optional<std::string>("hull_data", "rudder");
   const std::string prop_section = c.Optional<std::string>("propeller_data", "propeller");
   for (const auto& sec : {section, prop_section})
@@ -67,8 +69,9 @@ std::unique_ptr<Actuator> Make(const ConfigNode& c, const BuildContext& ctx) {
 }
 
 void Register(Registry& r) {
-  r.Add<Actuator>("mmg_rudder", &Make,
-                  "MMG rudder: normal force with f_alpha, t_R, a_H, x_H, inflow with epsilon, kappa, gamma_R, l_R");
+  r.Add<Actuator>(
+      "mmg_rudder", &Make,
+      "MMG rudder: normal force with f_alpha, t_R, a_H, x_H, inflow with epsilon, kappa, gamma_R, l_R");
 }
 
 }  // namespace

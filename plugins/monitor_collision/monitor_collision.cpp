@@ -39,8 +39,8 @@ class CollisionWarning : public Monitor {
       os << (now ? "collision warning: separation less than " +
                        std::to_string(static_cast<int>(std::lround(ady_L_ * L_ft))) + " ft between "
                  : std::string("collision warning cleared: "))
-         << w.names[reference_] << " and " << w.names[i] << " (ADX = " << rp.ahead << " L, ADY = " << rp.starboard
-         << " L)";
+         << w.names[reference_] << " and " << w.names[i] << " (ADX = " << rp.ahead
+         << " L, ADY = " << rp.starboard << " L)";
       events.push_back({w.T, os.str()});
       m.warned[i] = now;
     }
@@ -65,12 +65,14 @@ std::unique_ptr<Monitor> Make(const ConfigNode& p, const BuildContext& ctx) {
     }
   }
   // 0.04744 L = 25 ft of the 527 ft Mariner (seed line 6778); 1 L along.
-  return std::make_unique<CollisionWarning>(ref, p.Number("ady_L", 0.04744, 0.0, 1e6), p.Number("adx_L", 1.0, 0.0, 1e6));
+  return std::make_unique<CollisionWarning>(ref, p.Number("ady_L", 0.04744, 0.0, 1e6),
+                                            p.Number("adx_L", 1.0, 0.0, 1e6));
 }
 
 void Register(Registry& r) {
-  r.Add<Monitor>("collision_warning", &Make,
-                 "collision warning: |ADY| < ady_L and |ADX| < adx_L against the reference vessel (thesis seed 6778)");
+  r.Add<Monitor>(
+      "collision_warning", &Make,
+      "collision warning: |ADY| < ady_L and |ADX| < adx_L against the reference vessel (thesis seed 6778)");
 }
 
 }  // namespace

@@ -27,24 +27,44 @@ bool ParseTermName(const std::string& name, Term& t, std::string& why) {
     return false;
   }
   switch (name[0]) {
-    case 'X': t.force = 0; break;
-    case 'Y': t.force = 1; break;
-    case 'N': t.force = 2; break;
-    default: why = "must start with X, Y or N"; return false;
+    case 'X':
+      t.force = 0;
+      break;
+    case 'Y':
+      t.force = 1;
+      break;
+    case 'N':
+      t.force = 2;
+      break;
+    default:
+      why = "must start with X, Y or N";
+      return false;
   }
   std::size_t i = 1;
-  if (name[i] == '0') ++i;  // the constant (asymmetry) family: Y0, Y0u, Y0uu
-  else if (name.size() == 1) { why = "no monomial"; return false; }
+  if (name[i] == '0')
+    ++i;  // the constant (asymmetry) family: Y0, Y0u, Y0uu
+  else if (name.size() == 1) {
+    why = "no monomial";
+    return false;
+  }
   if (name.size() >= 4 && name.compare(name.size() - 3, 3, "dot") == 0) {
     why = "acceleration derivatives go under mass:, not terms:";
     return false;
   }
   for (; i < name.size(); ++i) {
     switch (name[i]) {
-      case 'u': ++t.pu; break;
-      case 'v': ++t.pv; break;
-      case 'r': ++t.pr; break;
-      case 'd': ++t.pd; break;
+      case 'u':
+        ++t.pu;
+        break;
+      case 'v':
+        ++t.pv;
+        break;
+      case 'r':
+        ++t.pr;
+        break;
+      case 'd':
+        ++t.pd;
+        break;
       default:
         why = std::string("unexpected character '") + name[i] + "' at position " + std::to_string(i + 1);
         return false;
@@ -76,15 +96,15 @@ Expansion Expansion::Read(const ConfigNode& root) {
   e.mass_.Nvdot = s * m.Number("Nvdot");
   e.mass_.Nrdot = s * m.Number("Nrdot");
   const MassData& md = e.mass_;
-  e.M_ = {md.m - md.Xudot, 0, 0,
-          0, md.m - md.Yvdot, md.m * md.xG - md.Yrdot,
-          0, md.m * md.xG - md.Nvdot, md.Iz - md.Nrdot};
+  e.M_ = {md.m - md.Xudot, 0, 0, 0, md.m - md.Yvdot, md.m * md.xG - md.Yrdot, 0, md.m * md.xG - md.Nvdot,
+          md.Iz - md.Nrdot};
   if (!(e.M_[0] > 0)) m.Fail("m - Xudot must be > 0 (surge mass plus added mass)", "check m and Xudot");
   const double det = e.M_[4] * e.M_[8] - e.M_[5] * e.M_[7];
   if (!(e.M_[4] > 0 && e.M_[8] > 0 && det > 0))
-    m.Fail("the sway-yaw mass matrix [[m-Yvdot, m xG-Yrdot],[m xG-Nvdot, Iz-Nrdot]] must have positive "
-           "diagonal and determinant",
-           "check m, xG, Iz, Yvdot, Yrdot, Nvdot, Nrdot and their signs (SNAME: Yvdot, Nrdot < 0)");
+    m.Fail(
+        "the sway-yaw mass matrix [[m-Yvdot, m xG-Yrdot],[m xG-Nvdot, Iz-Nrdot]] must have positive "
+        "diagonal and determinant",
+        "check m, xG, Iz, Yvdot, Yrdot, Nvdot, Nrdot and their signs (SNAME: Yvdot, Nrdot < 0)");
 
   ConfigNode terms = root.Child("terms");
   if (!terms.IsMap()) terms.Fail("expected a map of term names to values", kGrammar);
@@ -92,7 +112,8 @@ Expansion Expansion::Read(const ConfigNode& root) {
   for (const std::string& key : terms.Keys()) {
     Term t;
     std::string why;
-    if (!ParseTermName(key, t, why)) terms.Child(key).Fail("unknown or malformed term name '" + key + "': " + why, kGrammar);
+    if (!ParseTermName(key, t, why))
+      terms.Child(key).Fail("unknown or malformed term name '" + key + "': " + why, kGrammar);
     t.coeff = s * terms.Number(key);
     auto id = std::make_tuple(t.force, t.pu, t.pv, t.pr, t.pd);
     auto it = seen.find(id);
@@ -171,8 +192,8 @@ Nonlinear3Dof::Nonlinear3Dof(const Expansion& e, const HullContext& ctx) : e_(e)
 }
 
 std::vector<StateSpec> Nonlinear3Dof::States() const {
-  return {{"x_L", 0, "L"}, {"y_L", 0, "L"}, {"psi_rad", 0, "rad"},
-          {"u", e_.conventions().u0, "u1"}, {"v", 0, "u1"}, {"r", 0, "rad/T"}};
+  return {{"x_L", 0, "L"}, {"y_L", 0, "L"},  {"psi_rad", 0, "rad"}, {"u", e_.conventions().u0, "u1"},
+          {"v", 0, "u1"},  {"r", 0, "rad/T"}};
 }
 
 // With U_n = U/u1 (instantaneous or service speed) and primes taken with U:

@@ -14,10 +14,10 @@ namespace helmsman::nonlinear3dof {
 
 // One term  coefficient * u'^pu v'^pv r'^pr d^pd  of the X (0), Y (1) or N (2) expansion.
 struct Term {
-  std::string name;   // as written in the YAML, e.g. "Yvvr"
-  int force = 0;      // 0 = X, 1 = Y, 2 = N
+  std::string name;  // as written in the YAML, e.g. "Yvvr"
+  int force = 0;     // 0 = X, 1 = Y, 2 = N
   int pu = 0, pv = 0, pr = 0, pd = 0;
-  double coeff = 0;   // already multiplied by conventions.coefficient_scale
+  double coeff = 0;  // already multiplied by conventions.coefficient_scale
 };
 
 // Parses a term name: [XYN] then either "0" followed by an optional monomial, or a
@@ -26,16 +26,16 @@ struct Term {
 bool ParseTermName(const std::string& name, Term& out, std::string& why);
 
 struct Conventions {
-  bool instantaneous_speed = true;  // primes use U = sqrt(u^2+v^2) (true) or the service speed u0
-  bool surge_perturbation = true;   // term letter 'u' means du' = (u - u0)/U (true) or u' = u/U
-  double u0 = 1.0;                  // service speed / perturbation reference, units of u1
-  double coefficient_scale = 1.0;   // every coefficient and mass term is multiplied by it
-  bool half_rho = true;             // denominators 1/2 rho U^2 L^2 (true) or rho U^2 L^2
-  bool rigid_body_coriolis = false; // add m(vr + xG r^2), -m u r, -m xG u r explicitly
+  bool instantaneous_speed = true;   // primes use U = sqrt(u^2+v^2) (true) or the service speed u0
+  bool surge_perturbation = true;    // term letter 'u' means du' = (u - u0)/U (true) or u' = u/U
+  double u0 = 1.0;                   // service speed / perturbation reference, units of u1
+  double coefficient_scale = 1.0;    // every coefficient and mass term is multiplied by it
+  bool half_rho = true;              // denominators 1/2 rho U^2 L^2 (true) or rho U^2 L^2
+  bool rigid_body_coriolis = false;  // add m(vr + xG r^2), -m u r, -m xG u r explicitly
 };
 
 struct MassData {
-  double m = 0, xG = 0, Iz = 0;                       // m', xG' (in L, not scaled), Iz'
+  double m = 0, xG = 0, Iz = 0;  // m', xG' (in L, not scaled), Iz'
   double Xudot = 0, Yvdot = 0, Yrdot = 0, Nvdot = 0, Nrdot = 0;
 };
 
@@ -52,7 +52,9 @@ class Expansion {
   const std::array<double, 9>& M() const { return M_; }
 
   // Primed motion variables from the model's states (u, v in units of u1, r in rad/T).
-  struct Primes { double U, u, v, r, u_total; };
+  struct Primes {
+    double U, u, v, r, u_total;
+  };
   Primes ToPrime(double u, double v, double r) const;
   // Hydrodynamic prime forces (X, Y, N) from the primed variables and the rudder d (rad),
   // including the explicit rigid-body terms if conventions ask for them.
@@ -80,7 +82,9 @@ class Nonlinear3Dof : public Hull {
   void Derivatives(double T, const double* x, const VesselSignals& s, double* dxdT) const override;
   std::vector<ChannelSpec> SignalsRead() const override { return ThesisHullSignals::Specs(); }
   void Connect(const ChannelMap& m) override { sig_.Connect(m); }
-  double EffectiveSpeed(const double* x, const VesselSignals& s) const override { return sig_.Effective(x, s); }
+  double EffectiveSpeed(const double* x, const VesselSignals& s) const override {
+    return sig_.Effective(x, s);
+  }
   Columns RecordColumns() const override { return {{"rudder_deg"}}; }
   void Record(const double*, const VesselSignals& s, double* out) const override {
     out[0] = s[sig_.rudder] * (180.0 / 3.14159265358979323846);

@@ -5,9 +5,12 @@
 
 namespace {
 void Register(helmsman::Registry& r) {
-  r.AddHull("nonlinear_3dof",
-            [](const helmsman::HullContext& c) { return std::make_unique<helmsman::nonlinear3dof::Nonlinear3Dof>(c); },
-            "Abkowitz-style nonlinear 3-DOF hull; Taylor-expansion terms by name from the hull YAML");
+  r.AddHull(
+      "nonlinear_3dof",
+      [](const helmsman::HullContext& c) {
+        return std::make_unique<helmsman::nonlinear3dof::Nonlinear3Dof>(c);
+      },
+      "Abkowitz-style nonlinear 3-DOF hull; Taylor-expansion terms by name from the hull YAML");
 }
 }  // namespace
 

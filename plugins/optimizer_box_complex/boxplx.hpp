@@ -41,33 +41,41 @@ class Randu : public random::Lcg65539 {
 };
 
 struct Settings {
-  double R = 1.0 / 3.0;   // first random number (outside (0,1): 1/3)
-  long NTA = 2000;        // trial limit (<= 0: 2000)
-  bool IP = false;        // integer programming: AINT(v+0.5), bounds not shrunk
-  double EP = 1.0e-5;     // AMBIGUOUS (value lost): bound shrink and "unchanged" tolerance
-  int KV = 5;             // AMBIGUOUS (value lost): every KV'th move over-reflects through the best
-  double ALPHA = 1.3;     // over-reflection factor (seed: ALPHA = 1.3)
+  double R = 1.0 / 3.0;  // first random number (outside (0,1): 1/3)
+  long NTA = 2000;       // trial limit (<= 0: 2000)
+  bool IP = false;       // integer programming: AINT(v+0.5), bounds not shrunk
+  double EP = 1.0e-5;    // AMBIGUOUS (value lost): bound shrink and "unchanged" tolerance
+  int KV = 5;            // AMBIGUOUS (value lost): every KV'th move over-reflects through the best
+  double ALPHA = 1.3;    // over-reflection factor (seed: ALPHA = 1.3)
 };
 
 struct Result {
-  std::vector<double> XS;   // best point
+  std::vector<double> XS;  // best point
   double YMN = std::numeric_limits<double>::infinity();
-  int IER = 0;              // -1, 0, 1, 2, 3 (BOXPLX); 4 evaluation budget, 5 time budget (Helmsman)
+  int IER = 0;  // -1, 0, 1, 2, 3 (BOXPLX); 4 evaluation budget, 5 time budget (Helmsman)
   long NT = 0, NPT = 0, NFE = 0, NCE = 0;
   int restarts = 0;
-  std::vector<double> BL, BU;   // the bounds as altered (shrunk by EP)
+  std::vector<double> BL, BU;  // the bounds as altered (shrunk by EP)
 };
 
 inline std::string IerMeaning(int ier) {
   switch (ier) {
-    case -1: return "IER=-1: no feasible start, vertex or centroid (dead end)";
-    case 0: return "IER=0: function almost unchanged for NCT = 6*NV+10 consecutive trials (normal return)";
-    case 1: return "IER=1: no feasible vertex could be found at a trial";
-    case 2: return "IER=2: the worst vertex could not be made no-longer-worst";
-    case 3: return "IER=3: trial limit NTA reached";
-    case 4: return "IER=4 (Helmsman): evaluation budget reached";
-    case 5: return "IER=5 (Helmsman): time budget reached";
-    default: return "IER=" + std::to_string(ier);
+    case -1:
+      return "IER=-1: no feasible start, vertex or centroid (dead end)";
+    case 0:
+      return "IER=0: function almost unchanged for NCT = 6*NV+10 consecutive trials (normal return)";
+    case 1:
+      return "IER=1: no feasible vertex could be found at a trial";
+    case 2:
+      return "IER=2: the worst vertex could not be made no-longer-worst";
+    case 3:
+      return "IER=3: trial limit NTA reached";
+    case 4:
+      return "IER=4 (Helmsman): evaluation budget reached";
+    case 5:
+      return "IER=5 (Helmsman): time budget reached";
+    default:
+      return "IER=" + std::to_string(ier);
   }
 }
 
@@ -186,7 +194,7 @@ inline Result Boxplx(const OptimProblem& p, const Settings& s) {
         NCE = NCE + 1;
         if (KE(CEN) != 0) continue;  // GO TO 7
         NFE = NFE + 1;
-        batch.push_back(V[I]);        // FUN(I) = FE(V(1,I)), evaluated below as one batch
+        batch.push_back(V[I]);  // FUN(I) = FE(V(1,I)), evaluated below as one batch
         break;
       }
     }
@@ -203,7 +211,7 @@ inline Result Boxplx(const OptimProblem& p, const Settings& s) {
     for (int I = 1; I < K; ++I)
       if (FUN[I] > FUN[J]) J = I;
     bool stop = false;
-    while (!stop) {  // label 17
+    while (!stop) {             // label 17
       int JN = J == 0 ? 1 : 0;  // next-to-worst, first on ties
       for (int I = 0; I < K; ++I)
         if (I != J && FUN[I] > FUN[JN]) JN = I;
@@ -233,25 +241,25 @@ inline Result Boxplx(const OptimProblem& p, const Settings& s) {
               if (s.IP) VT = AINT(VT);
               V[J][I] = clampv(VT, I);
             }
-          } else {            // toward the centroid
+          } else {  // toward the centroid
             for (int I = 0; I < NV; ++I) {
               V[J][I] = 0.5 * (CEN[I] + V[J][I]);
               if (s.IP) V[J][I] = AINT(V[J][I]);
             }
           }
-          NT = NT + 1;        // 24
+          NT = NT + 1;  // 24
         }
-        if (!feasible) {      // IER = 1, format 52
+        if (!feasible) {  // IER = 1, format 52
           IER = 1;
           stop = true;
           break;
         }
-        NFE = NFE + 1;        // 26
+        NFE = NFE + 1;  // 26
         const double FUNTRY = ec.Evaluate1(V[J]);
         const double AFO = std::fabs(FUNTRY - FUNOLD);
         const double AMX = std::max(std::fabs(EP * FUNOLD), EP);
         if (AFO > AMX) {
-          NTFS = 0;           // 27
+          NTFS = 0;  // 27
         } else {
           NTFS = NTFS + 1;
           if (NTFS >= NCT) {  // format 53: function almost unchanged (normal return)
@@ -273,17 +281,17 @@ inline Result Boxplx(const OptimProblem& p, const Settings& s) {
             for (int I = 0; I < NV; ++I) SUM[I] = SUM[I] + V[J][I];
           }
           if (NT >= NTA) {
-            IER = 3;          // 41: format 54
+            IER = 3;  // 41: format 54
             stop = true;
           } else if (const int b = over_budget()) {
             IER = b;
             stop = true;
           } else {
-            J = JN;           // the old next-to-worst is now the worst
+            J = JN;  // the old next-to-worst is now the worst
           }
           break;
         }
-        LIMIT = LIMIT + 1;    // still worst
+        LIMIT = LIMIT + 1;  // still worst
         if (LIMIT % KV == 0) {
           const int M = FBV();
           for (int I = 0; I < NV; ++I) {
@@ -291,7 +299,7 @@ inline Result Boxplx(const OptimProblem& p, const Settings& s) {
             if (s.IP) VT = AINT(VT);
             V[J][I] = clampv(VT, I);
           }
-        } else {              // 30/31: halfway to the centroid
+        } else {  // 30/31: halfway to the centroid
           for (int I = 0; I < NV; ++I) {
             V[J][I] = 0.5 * (CEN[I] + V[J][I]);
             if (s.IP) V[J][I] = AINT(V[J][I]);
@@ -302,7 +310,7 @@ inline Result Boxplx(const OptimProblem& p, const Settings& s) {
           stop = true;
           break;
         }
-        NT = NT + 1;          // 33
+        NT = NT + 1;  // 33
         ec.SetTrials(NT);
         if (const int b = over_budget()) {  // Helmsman budgets, checked once per trial
           IER = b;

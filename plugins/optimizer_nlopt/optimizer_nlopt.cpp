@@ -25,18 +25,30 @@ bool NeedsLocal(const std::string& name) {
 
 std::string ResultName(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "NLOPT_SUCCESS";
-    case nlopt::STOPVAL_REACHED: return "NLOPT_STOPVAL_REACHED: stopval reached";
-    case nlopt::FTOL_REACHED: return "NLOPT_FTOL_REACHED: ftol_rel or ftol_abs reached";
-    case nlopt::XTOL_REACHED: return "NLOPT_XTOL_REACHED: xtol_rel or xtol_abs reached";
-    case nlopt::MAXEVAL_REACHED: return "NLOPT_MAXEVAL_REACHED: evaluation budget reached";
-    case nlopt::MAXTIME_REACHED: return "NLOPT_MAXTIME_REACHED: time budget reached";
-    case nlopt::FAILURE: return "NLOPT_FAILURE";
-    case nlopt::INVALID_ARGS: return "NLOPT_INVALID_ARGS";
-    case nlopt::OUT_OF_MEMORY: return "NLOPT_OUT_OF_MEMORY";
-    case nlopt::ROUNDOFF_LIMITED: return "NLOPT_ROUNDOFF_LIMITED";
-    case nlopt::FORCED_STOP: return "NLOPT_FORCED_STOP";
-    default: return "nlopt result " + std::to_string(static_cast<int>(r));
+    case nlopt::SUCCESS:
+      return "NLOPT_SUCCESS";
+    case nlopt::STOPVAL_REACHED:
+      return "NLOPT_STOPVAL_REACHED: stopval reached";
+    case nlopt::FTOL_REACHED:
+      return "NLOPT_FTOL_REACHED: ftol_rel or ftol_abs reached";
+    case nlopt::XTOL_REACHED:
+      return "NLOPT_XTOL_REACHED: xtol_rel or xtol_abs reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "NLOPT_MAXEVAL_REACHED: evaluation budget reached";
+    case nlopt::MAXTIME_REACHED:
+      return "NLOPT_MAXTIME_REACHED: time budget reached";
+    case nlopt::FAILURE:
+      return "NLOPT_FAILURE";
+    case nlopt::INVALID_ARGS:
+      return "NLOPT_INVALID_ARGS";
+    case nlopt::OUT_OF_MEMORY:
+      return "NLOPT_OUT_OF_MEMORY";
+    case nlopt::ROUNDOFF_LIMITED:
+      return "NLOPT_ROUNDOFF_LIMITED";
+    case nlopt::FORCED_STOP:
+      return "NLOPT_FORCED_STOP";
+    default:
+      return "nlopt result " + std::to_string(static_cast<int>(r));
   }
 }
 
@@ -60,9 +72,10 @@ class NloptOptimizer : public Optimizer {
     const unsigned n = static_cast<unsigned>(p.start.size());
     nlopt::opt opt(static_cast<nlopt::algorithm>(nlopt_algorithm_from_string(s_.algorithm.c_str())), n);
     if (NeedsLocal(s_.algorithm)) {
-      nlopt::opt local(static_cast<nlopt::algorithm>(nlopt_algorithm_from_string(
-                           (s_.local_algorithm.empty() ? std::string("LN_BOBYQA") : s_.local_algorithm).c_str())),
-                       n);
+      nlopt::opt local(
+          static_cast<nlopt::algorithm>(nlopt_algorithm_from_string(
+              (s_.local_algorithm.empty() ? std::string("LN_BOBYQA") : s_.local_algorithm).c_str())),
+          n);
       local.set_ftol_rel(p.tolerances.ftol_rel > 0 ? p.tolerances.ftol_rel : 1e-8);
       local.set_ftol_abs(p.tolerances.ftol_abs);
       local.set_xtol_rel(p.tolerances.xtol_rel);
@@ -147,8 +160,9 @@ class NloptOptimizer : public Optimizer {
   }
   std::string Describe() const override {
     std::ostringstream os;
-    os << "nlopt:" << s_.algorithm << " (" << nlopt_algorithm_name(nlopt_algorithm_from_string(s_.algorithm.c_str()))
-       << ")" << (s_.local_algorithm.empty() ? "" : ", local " + s_.local_algorithm) << ", seed " << s_.seed;
+    os << "nlopt:" << s_.algorithm << " ("
+       << nlopt_algorithm_name(nlopt_algorithm_from_string(s_.algorithm.c_str())) << ")"
+       << (s_.local_algorithm.empty() ? "" : ", local " + s_.local_algorithm) << ", seed " << s_.seed;
     return os.str();
   }
 
@@ -175,14 +189,16 @@ bool Available(const std::string& name) {
 
 void Register(Registry& r) {
   for (const std::string& name : DerivativeFreeNames()) {
-    const std::string summary = std::string("NLopt ") + nlopt_algorithm_name(nlopt_algorithm_from_string(name.c_str()));
+    const std::string summary =
+        std::string("NLopt ") + nlopt_algorithm_name(nlopt_algorithm_from_string(name.c_str()));
     if (!Available(name)) {
       // Listed, but refused at configuration with the reason (never a failure at run time).
       r.Add<Optimizer>(
           "nlopt:" + name,
           [name](const ConfigNode& c, const BuildContext&) -> std::unique_ptr<Optimizer> {
-            c.Child("type").Fail("NLopt algorithm " + name + " is not available: the installed NLopt was built "
-                                 "without it (NLopt would reject every problem)",
+            c.Child("type").Fail("NLopt algorithm " + name +
+                                     " is not available: the installed NLopt was built "
+                                     "without it (NLopt would reject every problem)",
                                  "use another derivative-free global algorithm, e.g. nlopt:GN_CRS2_LM, "
                                  "nlopt:GN_DIRECT_L, nlopt:GN_ISRES or nlopt:GN_MLSL_LDS");
           },
@@ -195,8 +211,9 @@ void Register(Registry& r) {
           Settings s;
           s.algorithm = name;
           if (c.Has("local_algorithm") && !NeedsLocal(name))
-            c.Child("local_algorithm").Fail("nlopt:" + name + " uses no local optimiser",
-                                            "local_algorithm is for the MLSL and AUGLAG algorithms");
+            c.Child("local_algorithm")
+                .Fail("nlopt:" + name + " uses no local optimiser",
+                      "local_algorithm is for the MLSL and AUGLAG algorithms");
           if (c.Has("local_algorithm")) {
             const auto valid = DerivativeFreeNames();
             s.local_algorithm = c.Choice("local_algorithm", valid);

@@ -81,7 +81,7 @@ class FirstOrderDelay : public SpeedPlant {
     const double q = io.T - p_.delay_T;
     const auto& h = m->hist;
     if (q <= h.front().first) return h.front().second;  // buffer preset with the first input
-    if (q >= h.back().first) {                            // delay shorter than the step
+    if (q >= h.back().first) {                          // delay shorter than the step
       const double t0 = h.back().first, e0 = h.back().second;
       return io.T > t0 ? e0 + (now - e0) * (q - t0) / (io.T - t0) : now;
     }
@@ -123,9 +123,10 @@ class FirstOrderDelay : public SpeedPlant {
 
 std::unique_ptr<Actuator> MakeFirstOrderDelay(const ConfigNode& c, const BuildContext& ctx) {
   FirstOrderDelay::Params p{};
-  p.K = c.Number("K", 21.73 / 22.0, 1e-6, 1e6);  // K = UF/A = 21.73/22.0 as coded (seed 6309-6315); text 0.9877
+  p.K =
+      c.Number("K", 21.73 / 22.0, 1e-6, 1e6);  // K = UF/A = 21.73/22.0 as coded (seed 6309-6315); text 0.9877
   p.G_per_T = c.Number("G_per_s", 0.092, 1e-9, 1e6) * ctx.time_scale_s;  // seed 472-476
-  p.delay_T = c.Number("delay_s", 4.88, 0.0, 1e6) / ctx.time_scale_s;     // T = 4.88 s
+  p.delay_T = c.Number("delay_s", 4.88, 0.0, 1e6) / ctx.time_scale_s;    // T = 4.88 s
   const std::string form = c.Choice("command_form", {"speed", "demand"}, "speed");
   p.speed_form = form == "speed";
   p.initial_u = c.Number("initial_u", ctx.initial_u, -10, 10);
@@ -136,7 +137,8 @@ std::unique_ptr<Actuator> MakeFirstOrderDelay(const ConfigNode& c, const BuildCo
     p.base = c.Number("base_demand", -10, 10);  // P#3: SPDDER = 20.25 kt
   }
   // SPINIT switch: undelayed for T <= startup (P#8-#10: T 0.5; P#3: TIME 9 s, seed 6327, 5075-5080)
-  if (c.Has("startup_s") && c.Has("startup_T")) c.Child("startup_s").Fail("give startup_T or startup_s", "not both");
+  if (c.Has("startup_s") && c.Has("startup_T"))
+    c.Child("startup_s").Fail("give startup_T or startup_s", "not both");
   p.startup_T = c.Has("startup_s") ? c.Number("startup_s", 0, 1e6) / ctx.time_scale_s
                                    : c.Number("startup_T", 0.5, 0.0, 1e6);
   return std::make_unique<FirstOrderDelay>(p);

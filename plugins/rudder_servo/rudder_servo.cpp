@@ -1,7 +1,8 @@
 // Rudder models of Uhrin (1976):
 //   rudder_servo  - the servo of ch. II.E / Fig. II-4 / Program #2 (seed lines 365-424, 6235-6246)
 //   rudder_step   - Program #1's step rudder  D1 = 0.2618*STEP(2.0)        (seed line 6172)
-//   rudder_ramp   - Program #1's ramp rudder  D2 = RAMP(2.0)*DELRM*DRC, capped (seed lines 6118-6121, 6173-6174)
+//   rudder_ramp   - Program #1's ramp rudder  D2 = RAMP(2.0)*DELRM*DRC, capped (seed lines 6118-6121,
+//   6173-6174)
 // See README.md beside this file.
 #include <cmath>
 
@@ -41,8 +42,8 @@ class RudderServo : public Actuator {
   }
   void Derivatives(const ActuatorIO& io, const VesselSignals&, double* dx) const override {
     const double ds = Limit(-stops_, stops_, io.cmd[io_.cmd]);  // DLTS (rudder stops)
-    const double de = Limit(-emax_, emax_, ds - io.x[0]);         // DLTBE (pump stroke)
-    dx[0] = kg_T_ * de;                                            // KG*DLTBE*LUC
+    const double de = Limit(-emax_, emax_, ds - io.x[0]);       // DLTBE (pump stroke)
+    dx[0] = kg_T_ * de;                                         // KG*DLTBE*LUC
   }
   Columns RecordColumns() const override { return {{"command_limited_deg"}}; }
   void Record(const ActuatorIO& io, double* out) const override {
@@ -57,7 +58,8 @@ class RudderServo : public Actuator {
 
 std::unique_ptr<Actuator> MakeServo(const ConfigNode& p, const BuildContext& ctx) {
   const HullGeometry& g = ctx.hull->geometry();
-  const double urdf_stops = g.has_rudder ? std::min(-g.rudder_lower_rad, g.rudder_upper_rad) * kRadToDeg : 30.0;
+  const double urdf_stops =
+      g.has_rudder ? std::min(-g.rudder_lower_rad, g.rudder_upper_rad) * kRadToDeg : 30.0;
   const double urdf_rate = g.has_rudder ? g.rudder_max_rate_rad_s * kRadToDeg : 2.0;
   const double urdf_emax = g.rudder_error_limit_deg > 0 ? g.rudder_error_limit_deg : 7.0;
   const double stops = p.Number("stops_deg", urdf_stops, 1e-6, 90.0);
@@ -90,8 +92,8 @@ class RudderStep : public Actuator {
 };
 
 std::unique_ptr<Actuator> MakeStep(const ConfigNode& p, const BuildContext&) {
-  return std::make_unique<RudderStep>(p.Number("angle_rad", 0.2618, -1.6, 1.6), p.Number("at_T", 2.0, -INFINITY, INFINITY),
-                                      Ports::Read(p, false));
+  return std::make_unique<RudderStep>(p.Number("angle_rad", 0.2618, -1.6, 1.6),
+                                      p.Number("at_T", 2.0, -INFINITY, INFINITY), Ports::Read(p, false));
 }
 
 // Program #1 ramp rudder: δ = RAMP(start_T)*DELRM*DRC, with IF (D2.GE.cap) D2 = cap.
@@ -122,7 +124,8 @@ std::unique_ptr<Actuator> MakeRamp(const ConfigNode& p, const BuildContext&) {
 }
 
 void Register(Registry& r) {
-  r.Add<Actuator>("rudder_servo", &MakeServo, "rudder servo: stops, error limiter, Kg/s (Fig. II-4, Program #2)");
+  r.Add<Actuator>("rudder_servo", &MakeServo,
+                  "rudder servo: stops, error limiter, Kg/s (Fig. II-4, Program #2)");
   r.Add<Actuator>("rudder_step", &MakeStep, "step rudder of Program #1");
   r.Add<Actuator>("rudder_ramp", &MakeRamp, "rate-limited ramp rudder of Program #1");
 }

@@ -28,11 +28,11 @@ class RangeBearingSensor : public Sensor {
  public:
   struct Params {
     std::size_t target = 0;
-    double spacing_L = 1.0;        // D of the listing: sensor spacing on the own ship
+    double spacing_L = 1.0;  // D of the listing: sensor spacing on the own ship
     double target_spacing_L = std::numeric_limits<double>::quiet_NaN();  // NaN: from the target's URDF
-    double own_length_m = 0;       // converts the target's frame spacing into own-ship lengths
+    double own_length_m = 0;  // converts the target's frame spacing into own-ship lengths
     std::string fore_frame = "fore_sensor", aft_frame = "aft_sensor";
-    bool enabled = true;           // the listing's N flag (N = 1)
+    bool enabled = true;  // the listing's N flag (N = 1)
   };
   explicit RangeBearingSensor(Params p) : p_(std::move(p)), resolved_target_spacing_(p_.target_spacing_L) {}
 
@@ -101,7 +101,8 @@ std::unique_ptr<Sensor> MakeRangeBearing(const ConfigNode& c, const BuildContext
       c.Fail("the hull of vessel '" + ctx.vessel + "' (" + (g ? g->urdf_file : std::string("?")) +
                  ") has no frames '" + p.fore_frame + "' and '" + p.aft_frame + "'",
              "add fixed joints for them to base_link, or give spacing_L");
-    if (!(m > 0)) c.Fail("the frames '" + p.fore_frame + "' and '" + p.aft_frame + "' coincide", "give spacing_L");
+    if (!(m > 0))
+      c.Fail("the frames '" + p.fore_frame + "' and '" + p.aft_frame + "' coincide", "give spacing_L");
     p.spacing_L = m / p.own_length_m;
   }
   // target_spacing_L: the reflector spacing on the target, default from its URDF
@@ -111,8 +112,9 @@ std::unique_ptr<Sensor> MakeRangeBearing(const ConfigNode& c, const BuildContext
 }
 
 void Register(Registry& r) {
-  r.Add<Sensor>("range_bearing", &MakeRangeBearing,
-                "RBMEAS: fwd/aft ranges and relative bearings to a target's reflectors (R1 B1 BB1 R2 B2 BB2)");
+  r.Add<Sensor>(
+      "range_bearing", &MakeRangeBearing,
+      "RBMEAS: fwd/aft ranges and relative bearings to a target's reflectors (R1 B1 BB1 R2 B2 BB2)");
 }
 
 }  // namespace helmsman::range_bearing

@@ -39,19 +39,19 @@ struct Result {
 // Not wrapped: the result lies in (-pi - psi, pi - psi].
 inline double SignedRelativeBearing(double x, double y, double psi) {
   double bb;
-  if (x == 0.0) {                 // IF (ADFX.EQ.0.0) GO TO 2   (OCR: "ANGLE.EQ.0.0")
-    bb = kHalfPiListing;          // 2 BB1 = 1.570796327
-    if (y <= 0.0) bb = -bb;       //   IF (ADFY.LE.0.0) BB1 = -BB1
+  if (x == 0.0) {            // IF (ADFX.EQ.0.0) GO TO 2   (OCR: "ANGLE.EQ.0.0")
+    bb = kHalfPiListing;     // 2 BB1 = 1.570796327
+    if (y <= 0.0) bb = -bb;  //   IF (ADFY.LE.0.0) BB1 = -BB1
   } else {
-    bb = std::atan2(y, x);        // BB1 = ATAN2(ADFY,ADFX): true bearing, clockwise from north
+    bb = std::atan2(y, x);  // BB1 = ATAN2(ADFY,ADFX): true bearing, clockwise from north
   }
-  return bb - psi;                // 1 BB1 = BB1-PSIB
+  return bb - psi;  // 1 BB1 = BB1-PSIB
 }
 
 // RBMEAS for ship A (reference, reflectors) at (x1, y1, psiA) and ship B (measuring, sensors)
 // at (x2, y2, psiB). dA: reflector spacing on A; dB: sensor spacing on B (both in L).
-inline Result Measure(double psiA, double x1, double y1, double psiB, double x2, double y2,
-                      double dA, double dB) {
+inline Result Measure(double psiA, double x1, double y1, double psiB, double x2, double y2, double dA,
+                      double dB) {
   Result o;
   const double SDF1 = (dA / 2.0) * std::sin(psiA);
   const double SDF2 = (dB / 2.0) * std::sin(psiB);
@@ -66,7 +66,7 @@ inline Result Measure(double psiA, double x1, double y1, double psiB, double x2,
   o.ADAY = -SDF1 + y1 + SDF2 - y2;
   o.R2 = std::sqrt(o.ADAX * o.ADAX + o.ADAY * o.ADAY);
   o.BB1 = SignedRelativeBearing(o.ADFX, o.ADFY, psiB);
-  o.B1 = o.BB1 + kTwoPiListing;   // B1 = BB1+6.283185307 (not wrapped)
+  o.B1 = o.BB1 + kTwoPiListing;  // B1 = BB1+6.283185307 (not wrapped)
   o.BB2 = SignedRelativeBearing(o.ADAX, o.ADAY, psiB);
   o.B2 = o.BB2 + kTwoPiListing;
   return o;

@@ -56,8 +56,10 @@ std::unique_ptr<Actuator> Make(const ConfigNode& p, const BuildContext& ctx) {
     rate = g.rudder_max_rate_rad_s * kRadToDeg;
   }
   SteeringMachine::Params q;
-  q.stops_deg = std::isnan(stops) ? p.Number("stops_deg", 1e-6, 90.0) : p.Number("stops_deg", stops, 1e-6, 90.0);
-  const double rate_s = std::isnan(rate) ? p.Number("rate_deg_s", 1e-9, 1e6) : p.Number("rate_deg_s", rate, 1e-9, 1e6);
+  q.stops_deg =
+      std::isnan(stops) ? p.Number("stops_deg", 1e-6, 90.0) : p.Number("stops_deg", stops, 1e-6, 90.0);
+  const double rate_s =
+      std::isnan(rate) ? p.Number("rate_deg_s", 1e-9, 1e6) : p.Number("rate_deg_s", rate, 1e-9, 1e6);
   const double tau_s = p.Number("time_constant_s", tau, 1e-9, 1e6);
   q.rate_deg_per_T = rate_s * ctx.time_scale_s;  // deg/s -> deg per unit T (T = t / time_scale_s)
   q.time_constant_T = tau_s / ctx.time_scale_s;
@@ -67,15 +69,17 @@ std::unique_ptr<Actuator> Make(const ConfigNode& p, const BuildContext& ctx) {
   // The explicit integrators are stable on a first-order lag for h < 2 T_R (Euler and Heun;
   // RK4 up to 2.78 T_R): a longer step would make the rudder oscillate and grow.
   if (ctx.dt_T > 0 && ctx.dt_T > 2 * q.time_constant_T)
-    p.Fail("the integration step (" + FormatNumber(ctx.dt_T * ctx.time_scale_s) + " s) is more than twice the time constant " +
-               FormatNumber(tau_s) + " s, the explicit integrators' stability limit",
+    p.Fail("the integration step (" + FormatNumber(ctx.dt_T * ctx.time_scale_s) +
+               " s) is more than twice the time constant " + FormatNumber(tau_s) +
+               " s, the explicit integrators' stability limit",
            "use a step no longer than 2 time_constant_s, or a longer time_constant_s");
   return std::make_unique<SteeringMachine>(q);
 }
 
 void Register(Registry& r) {
-  r.Add<Actuator>("steering_machine", &Make,
-                  "rate-limited steering gear: stops, rate and time constant; one command (deg) -> one signal (rad)");
+  r.Add<Actuator>(
+      "steering_machine", &Make,
+      "rate-limited steering gear: stops, rate and time constant; one command (deg) -> one signal (rad)");
 }
 
 }  // namespace

@@ -49,13 +49,16 @@ std::unique_ptr<Actuator> Make(const ConfigNode& p, const BuildContext& ctx) {
   const double tau_s = p.Number("time_constant_s", 1.0, 1e-6, 1e6);
   const double tau_T = tau_s / ctx.time_scale_s;
   if (ctx.dt_T > 2 * tau_T)  // explicit integrators: stable for h < 2 tau
-    p.Child("time_constant_s").Fail("less than half the integration step", "use a smaller step or a longer time constant");
-  return std::make_unique<TunnelThruster>(tmax, x, tau_T, p.Optional<std::string>("command", "thruster_percent"),
+    p.Child("time_constant_s")
+        .Fail("less than half the integration step", "use a smaller step or a longer time constant");
+  return std::make_unique<TunnelThruster>(tmax, x, tau_T,
+                                          p.Optional<std::string>("command", "thruster_percent"),
                                           ctx.hull->force_unit_N(), ctx.hull->moment_unit_Nm());
 }
 
 void Register(Registry& r) {
-  r.Add<Actuator>("tunnel_thruster", &Make, "transverse thruster: thrust demand in % of max_thrust_N at x, first-order lag");
+  r.Add<Actuator>("tunnel_thruster", &Make,
+                  "transverse thruster: thrust demand in % of max_thrust_N at x, first-order lag");
 }
 
 }  // namespace

@@ -46,15 +46,13 @@ Params::Noise ParseNoise(const std::string& name) {
   if (name == "randu") return Params::Noise::kRanduFaithful;
   if (name == "mt19937") return Params::Noise::kMt19937;
   if (name == "off") return Params::Noise::kOff;
-  throw std::invalid_argument("noise: unknown value '" + name +
-                              "'; allowed: randu, mt19937, off");
+  throw std::invalid_argument("noise: unknown value '" + name + "'; allowed: randu, mt19937, off");
 }
 
 Params::Phase ParsePhase(const std::string& name) {
   if (name == "faithful") return Params::Phase::kFaithful;
   if (name == "integrated") return Params::Phase::kIntegrated;
-  throw std::invalid_argument("phase: unknown value '" + name +
-                              "'; allowed: faithful, integrated");
+  throw std::invalid_argument("phase: unknown value '" + name + "'; allowed: faithful, integrated");
 }
 
 Coupling::Mode ParseSurgeCoupling(const std::string& name) {
@@ -80,11 +78,10 @@ State MakeState(const Params& p, double T0) {
 }
 
 void BeginStep(const Params& p, State& s, double T) {
-  if (p.phase == Params::Phase::kIntegrated &&
-      std::abs(T - s.T_step) > 1e-9 * (1.0 + std::abs(T))) {
+  if (p.phase == Params::Phase::kIntegrated && std::abs(T - s.T_step) > 1e-9 * (1.0 + std::abs(T))) {
     std::ostringstream os;
-    os << "waves_uhrin1976: BeginStep at T=" << T << " but the integrated phase is at T="
-       << s.T_step << "; call EndStep(dT, WEF_end) after every accepted step";
+    os << "waves_uhrin1976: BeginStep at T=" << T << " but the integrated phase is at T=" << s.T_step
+       << "; call EndStep(dT, WEF_end) after every accepted step";
     throw std::logic_error(os.str());
   }
   if (p.phase == Params::Phase::kFaithful) s.T_step = T;
@@ -92,9 +89,15 @@ void BeginStep(const Params& p, State& s, double T) {
   // WRV = NORMAL(1975, 0.0, WFMA/10.0)  (seed lines 6918, 7586): one draw per step.
   const double sd = p.WFMA / 10.0;
   switch (p.noise) {
-    case Params::Noise::kRanduFaithful: s.WRV = Gauss(s.randu, 0.0, sd); break;
-    case Params::Noise::kMt19937: s.WRV = sd * StdNormal(s.mt); break;
-    case Params::Noise::kOff: s.WRV = 0.0; break;
+    case Params::Noise::kRanduFaithful:
+      s.WRV = Gauss(s.randu, 0.0, sd);
+      break;
+    case Params::Noise::kMt19937:
+      s.WRV = sd * StdNormal(s.mt);
+      break;
+    case Params::Noise::kOff:
+      s.WRV = 0.0;
+      break;
   }
   ++s.draws;
 }
@@ -115,8 +118,7 @@ double EncounterFrequency(const Params& p, double CDOT2, double yaw_deg_unwrappe
   return 2.0 * kPiCoded * (CDOT2 + WV * std::cos(EWD)) / p.WL;
 }
 
-Components Evaluate(const Params& p, const State& s, double T, double CDOT2,
-                    double yaw_deg_unwrapped) {
+Components Evaluate(const Params& p, const State& s, double T, double CDOT2, double yaw_deg_unwrapped) {
   Components c{};
   c.WF = RampedAmplitude(p, T);
   c.WRV = s.WRV;
@@ -170,7 +172,7 @@ ShipInputs ApplyCoupling(const Coupling& c, const Components& w) {
     in.wx_rad = w.WX;  // IF32 = KC1*D2 + NC2 + KC1*WX  (seed lines 605, 6972)
     in.speed_offset = 0.0;
   } else {
-    in.wx_rad = 0.0;               // P#10: IF32 = KC1*ABS(D2) + NC2, no WX (seed line 7636)
+    in.wx_rad = 0.0;                 // P#10: IF32 = KC1*ABS(D2) + NC2, no WX (seed line 7636)
     in.speed_offset = c.KS2 * w.WX;  // CDOT2 = INTGRL(...) + KS2*WX (seed lines 1694, 7650)
   }
   return in;

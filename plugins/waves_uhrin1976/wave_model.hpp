@@ -53,11 +53,11 @@ double Gauss(Randu& rng, double mean, double sd);
 // ---------------------------------------------------------------------------------------
 struct Params {
   // Required (NaN = "not set"; Validate() rejects it).
-  double WL = kNaN;      // wave length, ship lengths (Table II-5: 0.5, 1.0, 1.5)
-  double WD_deg = kNaN;  // direction the waves come FROM, deg true (P#7: -15)
-  double WS_kt = 5.0;    // unnormalized wave speed, kt (seed lines 591, 6874)
-  double WFMA = kNaN;    // maximum wave "force" amplitude, rad-equivalent (0.1137 / 0.05685)
-  double ramp_T = 4.548; // ramp time to reach WFMA, T; = 0.1137*40 as coded (seed line 6916)
+  double WL = kNaN;       // wave length, ship lengths (Table II-5: 0.5, 1.0, 1.5)
+  double WD_deg = kNaN;   // direction the waves come FROM, deg true (P#7: -15)
+  double WS_kt = 5.0;     // unnormalized wave speed, kt (seed lines 591, 6874)
+  double WFMA = kNaN;     // maximum wave "force" amplitude, rad-equivalent (0.1137 / 0.05685)
+  double ramp_T = 4.548;  // ramp time to reach WFMA, T; = 0.1137*40 as coded (seed line 6916)
   enum class Noise { kRanduFaithful, kMt19937, kOff } noise = Noise::kRanduFaithful;
   unsigned seed = 1975;  // NORMAL(1975, ...) (seed line 6918)
   enum class Phase {
@@ -80,7 +80,7 @@ Params::Phase ParsePhase(const std::string& name);  // faithful | integrated
 struct State {
   Randu randu{1975};
   std::mt19937 mt{1975u};
-  double WRV = 0.0;  // gaussian drawn by BeginStep, held for all RK stages of the step
+  double WRV = 0.0;         // gaussian drawn by BeginStep, held for all RK stages of the step
   std::uint64_t draws = 0;  // number of BeginStep draws so far (diagnostic)
   // Integrated phase (Phase::kIntegrated only).
   double T_step = 0.0;    // start time of the current step
@@ -101,11 +101,11 @@ void BeginStep(const Params& p, State& s, double T);
 
 // Everything the thesis computes in the wave block (seed lines 6916-6932).
 struct Components {
-  double WF;   // ramped, limited amplitude (rad)
-  double WRV;  // held gaussian used (rad-equivalent factor; sd WFMA/10)
-  double EWD;  // encounter direction WD - YAWDP2 (rad)
-  double WEF;  // encounter radian frequency (rad per unit T)
-  double WE;   // encounter phase (rad)
+  double WF;             // ramped, limited amplitude (rad)
+  double WRV;            // held gaussian used (rad-equivalent factor; sd WFMA/10)
+  double EWD;            // encounter direction WD - YAWDP2 (rad)
+  double WEF;            // encounter radian frequency (rad per unit T)
+  double WE;             // encounter phase (rad)
   double WFX, WFY, WFN;  // component amplitudes WF*cos(EWD), WF*sin(EWD), WF*sin(2*EWD)
   double WXF, WYF, WNF;  // fundamental + second harmonic, without the random term
   double WX, WY, WN;     // outputs: rudder-equivalent inputs (rad)
@@ -115,8 +115,7 @@ struct Components {
 // yaw_deg_unwrapped = YAWDP2 = DEGRAD(0,1,YAW2), ship-B heading in degrees, not wrapped
 // (seed lines 6510, 7000); a whole turn changes the result only by ~1e-7 relative
 // (the coded PI 3.1415926 is used for deg -> rad).
-Components Evaluate(const Params& p, const State& s, double T, double CDOT2,
-                    double yaw_deg_unwrapped);
+Components Evaluate(const Params& p, const State& s, double T, double CDOT2, double yaw_deg_unwrapped);
 
 // End of the accepted step of length dT. WEF_end = Evaluate(...).WEF at the step's end
 // state. kIntegrated: WE_step += 0.5*(WEF_step + WEF_end)*dT (trapezoid; WEF_end*dT on the

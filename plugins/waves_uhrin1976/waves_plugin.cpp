@@ -25,8 +25,10 @@ class WavesForce : public ForceModel {
   // after the speed integrator (plugins/linear_3dof/hull_signals.hpp).
   std::vector<ChannelSpec> SignalsWritten() const override {
     if (!apply_) return {};
-    return {{ThesisHullSignals::kEqY, "rad", 0.0}, {ThesisHullSignals::kEqN, "rad", 0.0},
-            {ThesisHullSignals::kEqX, "rad", 0.0}, {ThesisHullSignals::kSpeedOffset, "u1", 0.0}};
+    return {{ThesisHullSignals::kEqY, "rad", 0.0},
+            {ThesisHullSignals::kEqN, "rad", 0.0},
+            {ThesisHullSignals::kEqX, "rad", 0.0},
+            {ThesisHullSignals::kSpeedOffset, "u1", 0.0}};
   }
   void Connect(const ChannelMap& m) override {
     if (!apply_) return;
@@ -90,7 +92,8 @@ std::unique_ptr<ForceModel> Make(const ConfigNode& n, const BuildContext&) {
     n.Child("seed").Fail("RANDU needs an odd seed", "use an odd integer such as 1975");
   p.phase = ParsePhase(n.Choice("phase", {"faithful", "integrated"}, "faithful"));
   Coupling c;
-  c.surge = ParseSurgeCoupling(n.Choice("surge_coupling", {"rudder_path", "after_speed_integrator"}, "rudder_path"));
+  c.surge = ParseSurgeCoupling(
+      n.Choice("surge_coupling", {"rudder_path", "after_speed_integrator"}, "rudder_path"));
   c.KS2 = n.Number("KS2", -1.0, -1e3, 1e3);
   const bool apply = n.Optional<bool>("apply", true);
   try {

@@ -63,7 +63,8 @@ Host& TheHost() {
 std::string DefaultPluginDir() {
   const fs::path here = boost::dll::this_line_location().parent_path();
   boost::system::error_code ec;
-  if (fs::equivalent(here, fs::path(HELMSMAN_PY_BUILD_MODULE_DIR), ec) && !ec) return HELMSMAN_PY_BUILD_PLUGIN_DIR;
+  if (fs::equivalent(here, fs::path(HELMSMAN_PY_BUILD_MODULE_DIR), ec) && !ec)
+    return HELMSMAN_PY_BUILD_PLUGIN_DIR;
   return (here / HELMSMAN_PY_INSTALL_PLUGIN_REL).lexically_normal().string();
 }
 
@@ -164,8 +165,9 @@ void RegisterErrors(py::module_& m) {
                              "reads 'file:line:col: error: key.path: what is wrong; what is allowed'.");
   g_errors.plugin = NewError(m, "PluginError", Bases({g_errors.config}),
                              "A plugin library or directory could not be loaded (the message names it).");
-  g_errors.numerical = NewError(m, "NumericalError", Bases({g_errors.error, PyExc_ArithmeticError}),
-                                "NaN, Inf or blow-up during a run; the message holds the time and the state.");
+  g_errors.numerical =
+      NewError(m, "NumericalError", Bases({g_errors.error, PyExc_ArithmeticError}),
+               "NaN, Inf or blow-up during a run; the message holds the time and the state.");
   g_errors.internal = NewError(m, "InternalError", Bases({g_errors.error, PyExc_RuntimeError}),
                                "A broken invariant inside Helmsman (a bug; please report it).");
   py::register_exception_translator([](std::exception_ptr p) {
@@ -239,14 +241,17 @@ class LoadedScenario {
     if (interrupted) throw py::error_already_set();
     const auto& rows = rec.rows();
     const std::size_t nc = rec.columns().size(), nr = rows.size();
-    py::array_t<double> arr(std::vector<py::ssize_t>{static_cast<py::ssize_t>(nc), static_cast<py::ssize_t>(nr)});
+    py::array_t<double> arr(
+        std::vector<py::ssize_t>{static_cast<py::ssize_t>(nc), static_cast<py::ssize_t>(nr)});
     auto a = arr.mutable_unchecked<2>();
     for (std::size_t i = 0; i < nr; ++i)
-      for (std::size_t j = 0; j < nc; ++j) a(static_cast<py::ssize_t>(j), static_cast<py::ssize_t>(i)) = rows[i][j];
+      for (std::size_t j = 0; j < nc; ++j)
+        a(static_cast<py::ssize_t>(j), static_cast<py::ssize_t>(i)) = rows[i][j];
     py::list events;
     for (const auto& e : r.events) events.append(py::make_tuple(e.T, e.what));
     py::dict final_state;
-    for (std::size_t k = 0; k < r.final_state.size(); ++k) final_state[py::str(s_->state_names()[k])] = r.final_state[k];
+    for (std::size_t k = 0; k < r.final_state.size(); ++k)
+      final_state[py::str(s_->state_names()[k])] = r.final_state[k];
     py::dict out;
     out["columns"] = rec.columns();
     out["data"] = arr;
@@ -343,7 +348,8 @@ py::dict Manoeuvre(const std::string& hull, const std::string& type, const std::
   approach["rudder_trim_deg"] = info.approach.rudder_deg;
   approach["speed_u1"] = info.approach.u;
   approach["command"] = info.approach.command;
-  approach["command_value"] = info.approach.command.empty() ? py::object(py::none()) : py::float_(info.approach.command_value);
+  approach["command_value"] =
+      info.approach.command.empty() ? py::object(py::none()) : py::float_(info.approach.command_value);
   approach["residual"] = info.approach.residual;
   py::dict out;
   out["metrics_json"] = run.metrics_json;
@@ -369,7 +375,8 @@ PYBIND11_MODULE(_helmsman, m) {
       .def_property_readonly("columns", [](const LoadedScenario& s) { return RecordColumns(s.get()); })
       .def_property_readonly("time_scale_s", [](const LoadedScenario& s) { return s.get().time_scale_s(); })
       .def_property_readonly("length_ft", [](const LoadedScenario& s) { return s.get().length_ft(); })
-      .def_property_readonly("integrator", [](const LoadedScenario& s) { return s.get().integrator().scheme; })
+      .def_property_readonly("integrator",
+                             [](const LoadedScenario& s) { return s.get().integrator().scheme; })
       .def_property_readonly("dt_T", [](const LoadedScenario& s) { return s.get().integrator().dt_T; })
       .def_property_readonly("t_end_T", [](const LoadedScenario& s) { return s.get().integrator().t_end_T; })
       .def_property_readonly("vessels", &LoadedScenario::Vessels)
@@ -377,7 +384,8 @@ PYBIND11_MODULE(_helmsman, m) {
 
   m.def("load", &Load, py::arg("path"), py::arg("overrides"), py::arg("plugin_dirs"),
         "Loads a scenario file with 'key=value' overrides (GIL released).");
-  m.def("plugins", &Plugins, py::arg("plugin_dirs"), "The registry entries (interface, type, library, summary).");
+  m.def("plugins", &Plugins, py::arg("plugin_dirs"),
+        "The registry entries (interface, type, library, summary).");
   m.def("loaded_plugin_dirs", &LoadedPluginDirs, "The plugin directories loaded so far, in order.");
   m.def("default_plugin_dir", &DefaultPluginDir, "The plugin directory this module loads first.");
   m.def("manoeuvre_types", &manoeuvre::ManoeuvreTypes, "The standard manoeuvre types.");

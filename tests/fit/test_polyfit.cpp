@@ -90,7 +90,8 @@ TEST(Fit, V34_TableIII5SumOfSquares) {
     const double unit = std::pow(10.0, std::floor(std::log10(kPrintedSse[m - 1])) - 4);
     EXPECT_NEAR(f.sse, kPrintedSse[m - 1], 0.5 * unit) << "order " << m;
     double s = 0;  // SSE is the sum of the squared residuals of the returned coefficients
-    for (std::size_t i = 0; i < p.dS.size(); ++i) s += std::pow(p.SW[i] - EvalPolynomial(f.coefficients, p.dS[i]), 2);
+    for (std::size_t i = 0; i < p.dS.size(); ++i)
+      s += std::pow(p.SW[i] - EvalPolynomial(f.coefficients, p.dS[i]), 2);
     EXPECT_NEAR(s, f.sse, 1e-12);
   }
 }
@@ -125,7 +126,8 @@ TEST(Fit, RecoversKnownPolynomialExactly) {
 // Order 18 on the 23-point interaction grid: refitting FAMIC's own Y80 polynomial (18th
 // order) at its nodes gives back its coefficients, so the scaled QR solve is accurate there.
 TEST(Fit, RecoversFamicOrder18OnTheInteractionGrid) {
-  const auto famic = LoadFamicCoefficients(SourcePath("plugins/interaction_famic/data/famic_coefficients.csv"));
+  const auto famic =
+      LoadFamicCoefficients(SourcePath("plugins/interaction_famic/data/famic_coefficients.csv"));
   const std::vector<double>& c = famic.at("Y80");
   ASSERT_EQ(c.size(), 19u);
   std::vector<double> x, y;
@@ -157,7 +159,8 @@ TEST(Fit, InteractionFitOnSlopesColumn) {
   const SlopesTable t = LoadSlopesTable(SourcePath("plugins/interaction_slopes/data/slopes_Y_force.csv"));
   ASSERT_EQ(t.values.size(), 16u);
   ASSERT_EQ(t.values[0].size(), 23u);
-  const auto famic = LoadFamicCoefficients(SourcePath("plugins/interaction_famic/data/famic_coefficients.csv"));
+  const auto famic =
+      LoadFamicCoefficients(SourcePath("plugins/interaction_famic/data/famic_coefficients.csv"));
   std::vector<double> X;
   for (int i = 1; i <= 23; ++i) X.push_back(0.2 * (i - 12));
   for (auto [j, curve, order] : {std::tuple{0, "Y50", 8}, std::tuple{3, "Y80", 18}}) {

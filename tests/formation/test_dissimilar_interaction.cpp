@@ -90,10 +90,13 @@ TEST(DissimilarInteraction, HandComputedLengthAndSpeedFactors) {
   FakeHull big(527.8, 15.0), small(263.9, 15.0);
   for (const char* type : kTypes) {
     auto thesis = Model(type, "apply_to: both\ninterpolation: bilinear\n");
-    const std::string on_yaml = std::string("apply_to: both\n") +
-                                (std::string(type) == "interaction_slopes" ? "interpolation: bilinear\n" : "") +
-                                "dissimilar: {enabled: true}\n";
-    auto on = Model(type, std::string(type) == "interaction_slopes" ? on_yaml : "apply_to: both\ndissimilar: {enabled: true}\n");
+    const std::string on_yaml =
+        std::string("apply_to: both\n") +
+        (std::string(type) == "interaction_slopes" ? "interpolation: bilinear\n" : "") +
+        "dissimilar: {enabled: true}\n";
+    auto on = Model(type, std::string(type) == "interaction_slopes"
+                              ? on_yaml
+                              : "apply_to: both\ndissimilar: {enabled: true}\n");
     if (std::string(type) == "interaction_famic") thesis = Model(type, "apply_to: both\n");
     const double pts[][2] = {{0.3, 0.2}, {-0.45, 0.15}, {0.15, -0.25}, {0.6, 0.3}};
     for (const auto& q : pts) {
@@ -119,7 +122,8 @@ TEST(DissimilarInteraction, HandComputedLengthAndSpeedFactors) {
 TEST(DissimilarInteraction, PositionsConvertWithTheScenarioLength) {
   FakeHull small(263.9, 15.0), mariner(527.8, 15.0);
   for (const char* type : kTypes) {
-    auto on = Model(type, "apply_to: both\ndissimilar: {enabled: true, x_exponent: 0, y_exponent: 0}\n", 263.9);
+    auto on =
+        Model(type, "apply_to: both\ndissimilar: {enabled: true, x_exponent: 0, y_exponent: 0}\n", 263.9);
     auto thesis = Model(type, "apply_to: both\n");
     VesselInfo a{&small, At(0, 0)}, b{&small, At(0.6, 0.4)};
     VesselInfo ra{&mariner, At(0, 0)}, rb{&mariner, At(0.3, 0.2)};

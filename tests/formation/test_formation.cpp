@@ -40,7 +40,8 @@ void ExpectStation(const RunOutput& r, const std::string& law, const std::vector
     const double ec = MaxAbs(r, law + ".cross_err_L", w.from, w.to);
     EXPECT_LT(ea, w.along) << law << " along error, T in [" << w.from << ", " << w.to << ")";
     EXPECT_LT(ec, w.cross) << law << " cross error, T in [" << w.from << ", " << w.to << ")";
-    std::printf("  %-12s T [%4.0f, %4.0f): max |along| %.4f L, max |cross| %.4f L\n", law.c_str(), w.from, w.to, ea, ec);
+    std::printf("  %-12s T [%4.0f, %4.0f): max |along| %.4f L, max |cross| %.4f L\n", law.c_str(), w.from,
+                w.to, ea, ec);
   }
 }
 

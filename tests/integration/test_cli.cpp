@@ -24,7 +24,8 @@ std::vector<std::string> Split(const std::string& s, char sep) {
 TEST(Cli, RunWritesTimeseriesAndSummary) {
   TempDir cwd;
   const std::string out = cwd / "out";
-  auto r = RunCommand(kCli + " run " + ShellQuote(Turn()) + " --out " + ShellQuote(out) + " --set time.t_end_T=2", cwd.str());
+  auto r = RunCommand(
+      kCli + " run " + ShellQuote(Turn()) + " --out " + ShellQuote(out) + " --set time.t_end_T=2", cwd.str());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");  // stderr is not a terminal: no progress output
   EXPECT_TRUE(Contains(r.out, "reference_turn: 50 steps of rk4 (dt_T = 0.04) in ")) << r.out;
@@ -59,14 +60,17 @@ TEST(Cli, RunWritesTimeseriesAndSummary) {
   const std::string summary = out + "/summary.json";
   EXPECT_EQ(JsonFields(summary, "d['scenario'], d['steps'], d['integrator'], d['t_end_T'], d['overrides']"),
             "reference_turn 50 rk4 2 ['time.t_end_T=2']\n");
-  EXPECT_EQ(JsonFields(summary, "all(n in [p['name'] for p in d['plugins']] for n in "
-                                "['linear_3dof','rudder_servo','propulsion_first_order_delay'])"),
+  EXPECT_EQ(JsonFields(summary,
+                       "all(n in [p['name'] for p in d['plugins']] for n in "
+                       "['linear_3dof','rudder_servo','propulsion_first_order_delay'])"),
             "True\n");
-  EXPECT_EQ(JsonFields(summary, "d['vessels'][0]['name'], d['vessels'][0]['actuators'], d['vessels'][0]['length_ft']"),
+  EXPECT_EQ(JsonFields(summary,
+                       "d['vessels'][0]['name'], d['vessels'][0]['actuators'], d['vessels'][0]['length_ft']"),
             "A ['rudder_servo'] 527.8\n");
   EXPECT_EQ(JsonFields(summary, "d['scripted_events']"),
             "['command_pulse: A.rudder_deg = 5 for 35 <= T < 36']\n");
-  EXPECT_EQ(JsonFields(summary, "abs(d['vessels'][0]['final']['x_L'] - " + std::to_string(col("A.x_L")) + ") < 1e-6"),
+  EXPECT_EQ(JsonFields(summary,
+                       "abs(d['vessels'][0]['final']['x_L'] - " + std::to_string(col("A.x_L")) + ") < 1e-6"),
             "True\n");
   // The final held commands, by name (the pulse starts at T = 35).
   EXPECT_EQ(JsonFields(summary, "d['vessels'][0]['final']['commands']"), "{'rudder_deg': 0}\n");
@@ -77,8 +81,9 @@ TEST(Cli, RunDefaultOutputDirectory) {
   auto r = RunCommand(kCli + " -q run " + ShellQuote(Turn()) + " --set time.t_end_T=0.2", cwd.str());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "");  // -q
-  EXPECT_EQ(cwd.Entries(), (std::vector<std::string>{"out", "out/reference_turn", "out/reference_turn/summary.json",
-                                                     "out/reference_turn/timeseries.csv"}));
+  EXPECT_EQ(cwd.Entries(),
+            (std::vector<std::string>{"out", "out/reference_turn", "out/reference_turn/summary.json",
+                                      "out/reference_turn/timeseries.csv"}));
 }
 
 TEST(Cli, CheckMisspeltKeyExits1AndWritesNothing) {
@@ -86,8 +91,11 @@ TEST(Cli, CheckMisspeltKeyExits1AndWritesNothing) {
   const std::string f = DataPath("bad_misspelt_key.yaml");
   auto r = RunCommand(kCli + " check " + ShellQuote(f), cwd.str());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, f + ":11:9: error: vessels[0].actuators[0]: key 'stops_dg' is not a parameter; did you mean 'stops_deg'? known keys: "
-                       "command, error_limit_deg, gain_form, id, initial_deg, max_rate_deg_s, signal, stops_deg, type\n");
+  EXPECT_EQ(
+      r.err,
+      f + ":11:9: error: vessels[0].actuators[0]: key 'stops_dg' is not a parameter; did you mean "
+          "'stops_deg'? known keys: "
+          "command, error_limit_deg, gain_form, id, initial_deg, max_rate_deg_s, signal, stops_deg, type\n");
   EXPECT_EQ(r.out, "");
   EXPECT_TRUE(cwd.Entries().empty());
 }
@@ -113,22 +121,33 @@ TEST(Cli, RunOnABadFileLeavesNoOutput) {
   EXPECT_TRUE(Contains(r.err, f + ":11:9: error: ")) << r.err;
   EXPECT_TRUE(cwd.Entries().empty()) << cwd.Entries()[0];
   // A bad --set is a configuration error too: a path that does not exist ...
-  auto s = RunCommand(kCli + " run " + ShellQuote(Turn()) + " --out " + ShellQuote(cwd / "out") + " --set nosuch.key=1",
-                      cwd.str());
+  auto s = RunCommand(
+      kCli + " run " + ShellQuote(Turn()) + " --out " + ShellQuote(cwd / "out") + " --set nosuch.key=1",
+      cwd.str());
   EXPECT_EQ(s.exit_code, 1);
-  EXPECT_EQ(s.err.rfind(Turn() + ": --set nosuch.key: error: (top level): key 'nosuch' is not a parameter; known keys: ", 0), 0u) << s.err;
+  EXPECT_EQ(
+      s.err.rfind(
+          Turn() + ": --set nosuch.key: error: (top level): key 'nosuch' is not a parameter; known keys: ",
+          0),
+      0u)
+      << s.err;
   // ... and a new key nobody reads (the last key of a --set path may be new).
-  auto k = RunCommand(kCli + " run " + ShellQuote(Turn()) + " --out " + ShellQuote(cwd / "out") + " --set nosuch=1", cwd.str());
+  auto k = RunCommand(
+      kCli + " run " + ShellQuote(Turn()) + " --out " + ShellQuote(cwd / "out") + " --set nosuch=1",
+      cwd.str());
   EXPECT_EQ(k.exit_code, 1);
-  EXPECT_TRUE(Contains(k.err, Turn() + ": --set nosuch: error: (top level): key 'nosuch' is not a parameter; known keys: ")) << k.err;
+  EXPECT_TRUE(Contains(
+      k.err, Turn() + ": --set nosuch: error: (top level): key 'nosuch' is not a parameter; known keys: "))
+      << k.err;
   EXPECT_TRUE(cwd.Entries().empty());
 }
 
 TEST(Cli, RunThatBlowsUpLeavesNoOutputFiles) {
   TempDir cwd;
   const std::string out = cwd / "out";
-  auto r = RunCommand(kCli + " run " + ShellQuote(Turn()) + " --out " + ShellQuote(out) + " --set time.blowup_limit=1e-3",
-                      cwd.str());
+  auto r = RunCommand(
+      kCli + " run " + ShellQuote(Turn()) + " --out " + ShellQuote(out) + " --set time.blowup_limit=1e-3",
+      cwd.str());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(Contains(r.err, ": numerical error at T = 0.04")) << r.err;
   // The output directory may have been created, but holds no file (no partial CSV, no
@@ -143,11 +162,13 @@ TEST(Cli, PluginsListsTheThreeLibraries) {
   const std::string dir = HELMSMAN_PLUGIN_DIR;
   EXPECT_EQ(r.out.rfind("libraries:\n", 0), 0u) << r.out;
   for (const char* n : {"linear_3dof", "propulsion_first_order_delay", "rudder_servo"})
-    EXPECT_TRUE(Contains(r.out, std::string("  ") + n + " 1.0.0  " + dir + "/libhelmsman_plugin_" + n + ".so\n"))
-        << n << "\n" << r.out;
+    EXPECT_TRUE(
+        Contains(r.out, std::string("  ") + n + " 1.0.0  " + dir + "/libhelmsman_plugin_" + n + ".so\n"))
+        << n << "\n"
+        << r.out;
   EXPECT_TRUE(Contains(r.out, "\ntypes:\n")) << r.out;
-  for (const char* t : {"linear_3dof", "rudder_servo", "rudder_step", "rudder_ramp", "propulsion_first_order_delay",
-                        "constant_speed", "command_pulse"})
+  for (const char* t : {"linear_3dof", "rudder_servo", "rudder_step", "rudder_ramp",
+                        "propulsion_first_order_delay", "constant_speed", "command_pulse"})
     EXPECT_TRUE(Contains(r.out, std::string(" ") + t + " ")) << t;
   EXPECT_FALSE(Contains(r.out, "test_good")) << "test plugins leaked into the real plugin directory";
   EXPECT_TRUE(cwd.Entries().empty());
@@ -159,7 +180,8 @@ TEST(Cli, ExtraPluginDirectories) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Contains(r.out, "  test_good 2.5.0  ")) << r.out;
   // HELMSMAN_PLUGIN_PATH does the same.
-  auto e = RunCommand("HELMSMAN_PLUGIN_PATH=" + ShellQuote(TEST_PLUGIN_GOOD_DIR) + " " + kCli + " plugins", cwd.str());
+  auto e = RunCommand("HELMSMAN_PLUGIN_PATH=" + ShellQuote(TEST_PLUGIN_GOOD_DIR) + " " + kCli + " plugins",
+                      cwd.str());
   ASSERT_EQ(e.exit_code, 0) << e.err;
   EXPECT_TRUE(Contains(e.out, "  test_good 2.5.0  ")) << e.out;
   // A missing directory is an error naming it.
@@ -176,7 +198,8 @@ TEST(Cli, ScenarioPluginWithWrongAbi) {
   WriteFile(f, ReadFile(Turn()) + "plugins: [" + std::string(TEST_PLUGIN_WRONG_ABI) + "]\n");
   auto r = RunCommand(kCli + " run " + ShellQuote(f) + " --out " + ShellQuote(cwd / "out"), cwd.str());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, std::string(TEST_PLUGIN_WRONG_ABI) + ": built against plugin ABI 99, framework is ABI 3; rebuild the plugin\n");
+  EXPECT_EQ(r.err, std::string(TEST_PLUGIN_WRONG_ABI) +
+                       ": built against plugin ABI 99, framework is ABI 3; rebuild the plugin\n");
   EXPECT_EQ(cwd.Entries(), std::vector<std::string>{"abi.yaml"});
 }
 
@@ -188,14 +211,17 @@ TEST(Cli, FailedPluginRegistrationIsAnErrorNotACrash) {
   TempDir cwd;
   auto r = RunCommand(kCli + " plugins --plugin-dir " + ShellQuote(TEST_PLUGIN_BAD_DIR), cwd.str());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_TRUE(Contains(r.err, "libhelmsman_plugin_test_duplicate_type.so: duplicate type: Actuator 'rudder_servo'")) << r.err;
+  EXPECT_TRUE(
+      Contains(r.err, "libhelmsman_plugin_test_duplicate_type.so: duplicate type: Actuator 'rudder_servo'"))
+      << r.err;
 }
 
 // Regression (fixed): a non-numeric --set index used to escape ApplyOverride as
 // std::invalid_argument: "helmsman: internal error: stoul", exit 3 instead of 1.
 TEST(Cli, NonNumericSetIndexIsAConfigError) {
   TempDir cwd;
-  auto r = RunCommand(kCli + " run " + ShellQuote(Turn()) + " --out " + ShellQuote(cwd / "out") + " --set 'vessels[x].name=B'",
+  auto r = RunCommand(kCli + " run " + ShellQuote(Turn()) + " --out " + ShellQuote(cwd / "out") +
+                          " --set 'vessels[x].name=B'",
                       cwd.str());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_TRUE(Contains(r.err, "--set vessels[x].name=B")) << r.err;
@@ -228,12 +254,15 @@ TEST(Cli, InteractionOptionsAreChecked) {
   auto usage = [&](const std::string& opts, const std::string& msg) {
     auto r = RunCommand(kCli + " interaction " + opts + " --out out", cwd.str());
     EXPECT_EQ(r.exit_code, 2) << opts << ": " << r.err;
-    EXPECT_EQ(r.err.rfind("helmsman: " + msg + "\nusage: helmsman <command>", 0), 0u) << opts << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("helmsman: " + msg + "\nusage: helmsman <command>", 0), 0u)
+        << opts << ": " << r.err;
   };
-  usage("--dx-step 1e-300", "--dx-step 1e-300 gives 2.4e+300 ADX points from --dx-min to --dx-max; at most 1000000 "
-                            "are allowed: use a larger step");
-  usage("--dx-step 2.4e-6", "--dx-step 2.4e-06 gives 1000001 ADX points from --dx-min to --dx-max; at most 1000000 "
-                            "are allowed: use a larger step");
+  usage("--dx-step 1e-300",
+        "--dx-step 1e-300 gives 2.4e+300 ADX points from --dx-min to --dx-max; at most 1000000 "
+        "are allowed: use a larger step");
+  usage("--dx-step 2.4e-6",
+        "--dx-step 2.4e-06 gives 1000001 ADX points from --dx-min to --dx-max; at most 1000000 "
+        "are allowed: use a larger step");
   usage("--cdot1 nan", "--cdot1 must be a finite number");
   usage("--cdot2 inf", "--cdot2 must be a finite number");
   usage("--dx-step inf", "--dx-step must be a finite number");

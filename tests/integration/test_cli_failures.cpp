@@ -18,13 +18,19 @@ const std::string kCli = ShellQuote(HELMSMAN_CLI);
 // A two-ship scenario in `dir` whose SLOPES Y table is `y_csv`.
 std::string SlopesScenario(const TempDir& dir, const std::string& y_csv) {
   const std::string f = dir / "slopes.yaml";
-  WriteFile(f, "scenario: slopes_bad_table\n"
-               "time: {integrator: rk4, dt_T: 0.04, t_end_T: 2.0}\n"
-               "vessels:\n"
-               "  - {name: A, hull: " + MarinerHull() + ", initial: {x_L: 5.0, u: 1.0}}\n"
-               "  - {name: B, hull: " + MarinerHull() + ", initial: {x_L: 5.0, y_L: 0.2, u: 1.0}}\n"
-               "interactions:\n"
-               "  - {type: interaction_slopes, reference: A, other: B, y_table: " + y_csv + "}\n");
+  WriteFile(f,
+            "scenario: slopes_bad_table\n"
+            "time: {integrator: rk4, dt_T: 0.04, t_end_T: 2.0}\n"
+            "vessels:\n"
+            "  - {name: A, hull: " +
+                MarinerHull() +
+                ", initial: {x_L: 5.0, u: 1.0}}\n"
+                "  - {name: B, hull: " +
+                MarinerHull() +
+                ", initial: {x_L: 5.0, y_L: 0.2, u: 1.0}}\n"
+                "interactions:\n"
+                "  - {type: interaction_slopes, reference: A, other: B, y_table: " +
+                y_csv + "}\n");
   return f;
 }
 
@@ -57,8 +63,11 @@ TEST(CliFailures, BadPluginDataFileIsAnErrorNotACrash) {
   const std::string scen = SlopesScenario(cwd, bad);
   auto r = RunCommand(kCli + " run " + ShellQuote(scen) + " --out " + ShellQuote(cwd / "out"), cwd.str());
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_TRUE(Contains(r.err, bad + ":7: J02_Y0.12: 'nan' is not finite (NaN or infinity); a cell must be a finite "
-                                    "decimal number (data for " + scen + ":7:5)"))
+  EXPECT_TRUE(
+      Contains(r.err, bad +
+                          ":7: J02_Y0.12: 'nan' is not finite (NaN or infinity); a cell must be a finite "
+                          "decimal number (data for " +
+                          scen + ":7:5)"))
       << r.err;
   EXPECT_FALSE(fs::exists(cwd / "out"));
 }
@@ -67,8 +76,8 @@ TEST(CliFailures, BadPluginDataFileIsAnErrorNotACrash) {
 TEST(CliFailures, BlowUpLeavesNoOutputDirectory) {
   TempDir cwd;
   const std::string out = (fs::path(cwd / "new") / "out").string();
-  auto r = RunCommand(kCli + " run " + ShellQuote(SourcePath("configs/uhrin1976/reference_turn.yaml")) + " --out " +
-                          ShellQuote(out) + " --set time.blowup_limit=1e-6",
+  auto r = RunCommand(kCli + " run " + ShellQuote(SourcePath("configs/uhrin1976/reference_turn.yaml")) +
+                          " --out " + ShellQuote(out) + " --set time.blowup_limit=1e-6",
                       cwd.str());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_TRUE(Contains(r.err, "numerical error at T = ")) << r.err;
@@ -80,12 +89,13 @@ TEST(CliFailures, OutputPathThatIsAFile) {
   TempDir cwd;
   const std::string out = cwd / "a_file";
   WriteFile(out, "x\n");
-  auto r = RunCommand(kCli + " run " + ShellQuote(SourcePath("configs/uhrin1976/reference_turn.yaml")) + " --out " +
-                          ShellQuote(out) + " --set time.t_end_T=1",
+  auto r = RunCommand(kCli + " run " + ShellQuote(SourcePath("configs/uhrin1976/reference_turn.yaml")) +
+                          " --out " + ShellQuote(out) + " --set time.t_end_T=1",
                       cwd.str());
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(r.err, out + ": error: output directory: the path exists and is not a directory; give a new or an "
-                         "existing directory\n");
+  EXPECT_EQ(r.err, out +
+                       ": error: output directory: the path exists and is not a directory; give a new or an "
+                       "existing directory\n");
   EXPECT_EQ(ReadFile(out), "x\n");
 }
 
@@ -95,11 +105,14 @@ TEST(CliFailures, InterruptLeavesNoTemporaryFile) {
   const std::string out = cwd / "out";
   // A long run (10^6 T at 0.04 with every step recorded); the shell waits for the
   // temporary file of that process (timeseries.csv.tmp.<pid>), then sends SIGINT.
-  const std::string script =
-      kCli + " -q run " + ShellQuote(SourcePath("configs/uhrin1976/reference_turn.yaml")) + " --out " +
-      ShellQuote(out) + " --set time.t_end_T=1000000 --set time.record_every=1 & pid=$!; n=0; "
-      "while [ ! -e " + ShellQuote(out) + "/timeseries.csv.tmp.$pid ] && [ $n -lt 400 ]; do sleep 0.05; n=$((n+1)); done; "
-      "kill -INT $pid; wait $pid; echo \"status $?\"";
+  const std::string script = kCli + " -q run " +
+                             ShellQuote(SourcePath("configs/uhrin1976/reference_turn.yaml")) + " --out " +
+                             ShellQuote(out) +
+                             " --set time.t_end_T=1000000 --set time.record_every=1 & pid=$!; n=0; "
+                             "while [ ! -e " +
+                             ShellQuote(out) +
+                             "/timeseries.csv.tmp.$pid ] && [ $n -lt 400 ]; do sleep 0.05; n=$((n+1)); done; "
+                             "kill -INT $pid; wait $pid; echo \"status $?\"";
   auto r = RunCommand("sh -c " + ShellQuote(script), cwd.str());
   EXPECT_TRUE(Contains(r.out, "status 130")) << r.out << r.err;  // 128 + SIGINT
   std::vector<std::string> left;
@@ -114,8 +127,9 @@ TEST(CliFailures, ManoeuvreBadHull) {
   TempDir cwd;
   auto r = RunCommand(kCli + " manoeuvre no_such_hull.yaml --type turning_circle --out out", cwd.str());
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(r.err, "no_such_hull.yaml: error: cannot read the hull file; give a hull YAML such as "
-                   "hulls/mariner/mariner.yaml\n");
+  EXPECT_EQ(r.err,
+            "no_such_hull.yaml: error: cannot read the hull file; give a hull YAML such as "
+            "hulls/mariner/mariner.yaml\n");
   // A copy of the Mariner with Nr = .nan (the URDF beside it, as the YAML names it).
   const std::string dir = cwd / "hull";
   fs::create_directories(dir);
@@ -129,14 +143,16 @@ TEST(CliFailures, ManoeuvreBadHull) {
   r = RunCommand(kCli + " manoeuvre hull/mariner.yaml --type turning_circle --out out", cwd.str());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_TRUE(Contains(r.err, "/hull/mariner.yaml:")) << r.err;
-  EXPECT_TRUE(Contains(r.err, ": error: coefficients.Nr: '.nan' is not finite; use a finite number")) << r.err;
+  EXPECT_TRUE(Contains(r.err, ": error: coefficients.Nr: '.nan' is not finite; use a finite number"))
+      << r.err;
   EXPECT_FALSE(fs::exists(cwd / "out"));
 }
 
 // A directory given where a CSV file is expected.
 TEST(CliFailures, FitDataIsADirectory) {
   TempDir cwd;
-  auto r = RunCommand(kCli + " fit switching-curve --data " + ShellQuote(cwd.str()) + " --out out", cwd.str());
+  auto r =
+      RunCommand(kCli + " fit switching-curve --data " + ShellQuote(cwd.str()) + " --out out", cwd.str());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(r.err, cwd.str() + ": is a directory; give a CSV file\n");
   EXPECT_FALSE(fs::exists(cwd / "out"));
@@ -150,11 +166,13 @@ TEST(CliFailures, DirectoryAndHugeIndex) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(r.err, cwd.str() + ": error: is a directory; give a YAML file\n");
   const std::string turn = SourcePath("configs/uhrin1976/reference_turn.yaml");
-  r = RunCommand(kCli + " run " + ShellQuote(turn) + " --out out --set 'vessels[99999999999999999999].initial.u=1'",
-                 cwd.str());
+  r = RunCommand(
+      kCli + " run " + ShellQuote(turn) + " --out out --set 'vessels[99999999999999999999].initial.u=1'",
+      cwd.str());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_TRUE(Contains(r.err, turn + ": error: --set vessels[99999999999999999999].initial.u=1: index "
-                                     "[99999999999999999999] is out of range")) << r.err;
+                                     "[99999999999999999999] is out of range"))
+      << r.err;
   EXPECT_FALSE(fs::exists(cwd / "out"));
 }
 
@@ -178,8 +196,10 @@ TEST(CliFailures, CheckValidatesOptimisationFiles) {
   WriteFile(bad, text);
   r = RunCommand(kCli + " check " + ShellQuote(bad), cwd.str());
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_TRUE(Contains(r.err, bad + ":12:29: error: parameters[0].tunable: 'guidance[0].gains.approach.RSENZ' is not a "
-                                    "tunable of ")) << r.err;
+  EXPECT_TRUE(Contains(
+      r.err, bad + ":12:29: error: parameters[0].tunable: 'guidance[0].gains.approach.RSENZ' is not a "
+                   "tunable of "))
+      << r.err;
 }
 
 // --- hostile inputs at the CLI (issue 10): an error and its exit status within seconds,
@@ -196,7 +216,8 @@ std::string OptimisationCopy(const TempDir& dir, const std::function<void(std::s
   const std::string rel = "scenario: ../uhrin1976/fea_approach.yaml";
   const auto sc = text.find(rel);
   EXPECT_NE(sc, std::string::npos);
-  if (sc != std::string::npos) text.replace(sc, rel.size(), "scenario: " + SourcePath("configs/uhrin1976/fea_approach.yaml"));
+  if (sc != std::string::npos)
+    text.replace(sc, rel.size(), "scenario: " + SourcePath("configs/uhrin1976/fea_approach.yaml"));
   edit(text);
   const std::string f = dir / "opt.yaml";
   WriteFile(f, text);
@@ -208,8 +229,9 @@ TEST(CliRobustness, AliasCycleInOptimisationFile) {
   const std::string f = OptimisationCopy(cwd, [](std::string& t) { t += "extra: &o {x: *o}\n"; });
   const std::string text = ReadFile(f);
   const auto line = std::to_string(std::count(text.begin(), text.end(), '\n'));  // the last line
-  const std::string want = f + ":" + line + ":15: error: extra.x: alias '*o' is inside the node of its own anchor '&o' "
-                                            "(a cycle); an alias may only repeat a complete node written before it\n";
+  const std::string want = f + ":" + line +
+                           ":15: error: extra.x: alias '*o' is inside the node of its own anchor '&o' "
+                           "(a cycle); an alias may only repeat a complete node written before it\n";
   for (const std::string& cmd : {"check " + ShellQuote(f), "optimize " + ShellQuote(f) + " --out out"}) {
     auto r = RunWithDeadline(cmd, cwd.str());
     EXPECT_EQ(r.exit_code, 1) << cmd << r.err;
@@ -226,8 +248,10 @@ TEST(CliRobustness, HugeTunableIndexIsAConfigError) {
   });
   auto r = RunWithDeadline("check " + ShellQuote(f), cwd.str());
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_TRUE(Contains(r.err, f + ":12:29: error: parameters[0].tunable: 'guidance[99999999999999999999].gains.approach."
-                                  "RSENS' is not a tunable of ")) << r.err;
+  EXPECT_TRUE(Contains(
+      r.err, f + ":12:29: error: parameters[0].tunable: 'guidance[99999999999999999999].gains.approach."
+                 "RSENS' is not a tunable of "))
+      << r.err;
   EXPECT_FALSE(Contains(r.err, "internal error")) << r.err;
 }
 
@@ -249,14 +273,20 @@ TEST(CliRobustness, AbsurdStepCountAndLongName) {
   const std::string turn = SourcePath("configs/uhrin1976/reference_turn.yaml");
   auto r = RunWithDeadline("run " + ShellQuote(turn) + " --set time.t_end_T=1e12 --out out", cwd.str());
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(r.err, turn + ": --set time.t_end_T: error: time.t_end_T: the run would take 2.5e+13 steps (t_end_T = 1e12 / "
-                          "dt_T = 0.04); at most 100000000 steps are allowed: use a larger step or a shorter run, or "
-                          "raise time.max_steps\n");
+  EXPECT_EQ(
+      r.err,
+      turn +
+          ": --set time.t_end_T: error: time.t_end_T: the run would take 2.5e+13 steps (t_end_T = 1e12 / "
+          "dt_T = 0.04); at most 100000000 steps are allowed: use a larger step or a shorter run, or "
+          "raise time.max_steps\n");
   // a name too long for the default output directory out/<name>
   r = RunWithDeadline("run " + ShellQuote(turn) + " --set scenario=" + std::string(256, 'n'), cwd.str());
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(r.err, turn + ": --set scenario: error: scenario: the scenario name has 256 bytes, longer than the file-name "
-                          "limit; the name is the default output directory out/<name>: at most 255 bytes\n");
+  EXPECT_EQ(
+      r.err,
+      turn +
+          ": --set scenario: error: scenario: the scenario name has 256 bytes, longer than the file-name "
+          "limit; the name is the default output directory out/<name>: at most 255 bytes\n");
   EXPECT_FALSE(fs::exists(cwd / "out"));
 }
 
@@ -268,7 +298,8 @@ TEST(CliRobustness, PluginDirectoryWithFifoAndTruncatedLibrary) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   auto r = RunWithDeadline("plugins --plugin-dir " + ShellQuote(dir), cwd.str());
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.err, "helmsman: warning: " + fifo + ": skipped: it is a FIFO (named pipe), not a regular file\n");
+  EXPECT_EQ(r.err,
+            "helmsman: warning: " + fifo + ": skipped: it is a FIFO (named pipe), not a regular file\n");
   EXPECT_TRUE(Contains(r.out, "rudder_servo")) << r.out;
   // a truncated copy of a real plugin: a plugin error naming the file, not SIGBUS
   const std::string text = ReadFile(std::string(HELMSMAN_PLUGIN_DIR) + "/libhelmsman_plugin_rudder_servo.so");
@@ -277,30 +308,38 @@ TEST(CliRobustness, PluginDirectoryWithFifoAndTruncatedLibrary) {
   r = RunWithDeadline("plugins --plugin-dir " + ShellQuote(dir), cwd.str());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_TRUE(Contains(r.err, cut + ": cannot load library: its ")) << r.err;
-  EXPECT_TRUE(Contains(r.err, "the file is truncated; check that it was built for this Helmsman (rebuild or reinstall "
-                              "it)\n")) << r.err;
+  EXPECT_TRUE(
+      Contains(r.err,
+               "the file is truncated; check that it was built for this Helmsman (rebuild or reinstall "
+               "it)\n"))
+      << r.err;
 }
 
 TEST(CliRobustness, UnexpectedArguments) {
   TempDir cwd;
   auto r = RunWithDeadline("plugins extra-arg", cwd.str());
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_TRUE(Contains(r.err, "helmsman: plugins takes no arguments: unexpected argument 'extra-arg'\n")) << r.err;
+  EXPECT_TRUE(Contains(r.err, "helmsman: plugins takes no arguments: unexpected argument 'extra-arg'\n"))
+      << r.err;
   r = RunWithDeadline("interaction --dy '' --out out", cwd.str());
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_TRUE(Contains(r.err, "helmsman: --dy is empty; give one or more lateral separations in L, e.g. --dy 0.1,0.2\n"))
+  EXPECT_TRUE(Contains(
+      r.err, "helmsman: --dy is empty; give one or more lateral separations in L, e.g. --dy 0.1,0.2\n"))
       << r.err;
   r = RunWithDeadline("interaction --dy 0.1, --out out", cwd.str());
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_TRUE(Contains(r.err, "helmsman: --dy '0.1,' has an empty entry; give numbers separated by single commas\n"))
+  EXPECT_TRUE(
+      Contains(r.err, "helmsman: --dy '0.1,' has an empty entry; give numbers separated by single commas\n"))
       << r.err;
-  r = RunWithDeadline("interaction --model interaction_slopes --param interaction_famic.speed_factor=reference_speed_squared"
-                      " --out out",
-                      cwd.str());
+  r = RunWithDeadline(
+      "interaction --model interaction_slopes --param interaction_famic.speed_factor=reference_speed_squared"
+      " --out out",
+      cwd.str());
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_TRUE(Contains(r.err, "helmsman: --param interaction_famic.speed_factor=reference_speed_squared: model "
-                              "'interaction_famic' is not selected (selected: interaction_slopes); add --model "
-                              "interaction_famic or drop the --param\n"))
+  EXPECT_TRUE(Contains(r.err,
+                       "helmsman: --param interaction_famic.speed_factor=reference_speed_squared: model "
+                       "'interaction_famic' is not selected (selected: interaction_slopes); add --model "
+                       "interaction_famic or drop the --param\n"))
       << r.err;
   r = RunWithDeadline("interaction --param interaction_famic --out out", cwd.str());
   EXPECT_EQ(r.exit_code, 2) << r.err;

@@ -11,19 +11,21 @@ using namespace helmsman_test;
 
 namespace {
 
-// Every scenario file under configs/ (configs/optimize/ and configs/sweeps/ hold optimisation and sweep files, which
-// name scenarios and are tested by the optimisation tests).
+// Every scenario file under configs/ (configs/optimize/ and configs/sweeps/ hold optimisation and sweep
+// files, which name scenarios and are tested by the optimisation tests).
 std::vector<std::string> ConfigFiles() {
   std::vector<std::string> out;
   const fs::path root(SourcePath("configs"));
   if (!fs::is_directory(root)) return out;
   for (fs::recursive_directory_iterator it(root), end; it != end; ++it) {
-    if (fs::is_directory(it->path()) && (it->path().filename() == "optimize" || it->path().filename() == "sweeps")) {
+    if (fs::is_directory(it->path()) &&
+        (it->path().filename() == "optimize" || it->path().filename() == "sweeps")) {
       it.disable_recursion_pending();
       continue;
     }
     const auto ext = it->path().extension().string();
-    if (fs::is_regular_file(it->path()) && (ext == ".yaml" || ext == ".yml")) out.push_back(it->path().string());
+    if (fs::is_regular_file(it->path()) && (ext == ".yaml" || ext == ".yml"))
+      out.push_back(it->path().string());
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -49,7 +51,8 @@ double RudderStopsDeg(const std::string& file, const helmsman::Vessel& v, std::s
   const YAML::Node acts = YAML::LoadFile(file)["vessels"][index]["actuators"];
   if (acts && acts.IsSequence())
     for (const auto& a : acts)
-      if (a["type"] && a["type"].as<std::string>() == "rudder_servo" && a["stops_deg"]) return a["stops_deg"].as<double>();
+      if (a["type"] && a["type"].as<std::string>() == "rudder_servo" && a["stops_deg"])
+        return a["stops_deg"].as<double>();
   const auto& g = v.hull->geometry();
   if (g.has_rudder) return std::max(-g.rudder_lower_rad, g.rudder_upper_rad) * 180.0 / M_PI;
   return 30.0;
@@ -59,7 +62,8 @@ TEST(Configs, EveryConfigLoadsAndRunsAShortHorizon) {
   const auto files = ConfigFiles();
   ASSERT_FALSE(files.empty()) << "no YAML under " << SourcePath("configs");
   // reference_turn.yaml is there from the start.
-  EXPECT_NE(std::find(files.begin(), files.end(), SourcePath("configs/uhrin1976/reference_turn.yaml")), files.end());
+  EXPECT_NE(std::find(files.begin(), files.end(), SourcePath("configs/uhrin1976/reference_turn.yaml")),
+            files.end());
   for (const auto& f : files) {
     SCOPED_TRACE(f);
     std::unique_ptr<RunOutput> run;

@@ -27,11 +27,11 @@ PluginHost& Host() {
   return *h;
 }
 
-std::string Hull(const std::string& name) { return std::string(HELMSMAN_SOURCE_DIR) + "/hulls/" + name + "/" + name + ".yaml"; }
-
-HullInfo Info(const std::string& name) {
-  return ProbeHull(Host(), Hull(name));
+std::string Hull(const std::string& name) {
+  return std::string(HELMSMAN_SOURCE_DIR) + "/hulls/" + name + "/" + name + ".yaml";
 }
+
+HullInfo Info(const std::string& name) { return ProbeHull(Host(), Hull(name)); }
 
 // A circle of radius R at yaw rate w, starboard, executed at T = 0 (command -10 deg).
 Track Circle(double R, double w, double T_end, double dT) {
@@ -141,7 +141,8 @@ TEST(ManoeuvreMetrics, ImoLimits) {
 
 // The zig-zag law at hand-computed points: 10/10, starboard, start_T = 1, one cycle.
 TEST(ManoeuvreLaws, ZigzagHandComputed) {
-  ConfigNode p = ConfigNode::LoadString("type: zigzag\nrudder_deg: 10\nheading_deg: 10\ncycles: 1\nside: starboard\nstart_T: 1.0\n", "zz");
+  ConfigNode p = ConfigNode::LoadString(
+      "type: zigzag\nrudder_deg: 10\nheading_deg: 10\ncycles: 1\nside: starboard\nstart_T: 1.0\n", "zz");
   p.Require<std::string>("type");
   BuildContext ctx;
   auto law = Host().registry().Get<GuidanceLaw>("zigzag", p.Child("type"))(p, ctx);
@@ -159,8 +160,8 @@ TEST(ManoeuvreLaws, ZigzagHandComputed) {
   // (T, psi deg) -> expected command (delta > 0 = port rudder). psi0 = 5 deg (at T = 1);
   // chi = psi - 5: reversal when chi >= 10 (T = 3), chi <= -10 (T = 5); after 2 reversals
   // (one cycle) the next check crossing (T = 7) sets amidships.
-  const double pts[][3] = {{0, 0, 0},      {1, 5, -10},     {2, 14.9, -10}, {3, 15.01, 10},
-                           {4, -4.9, 10},  {5, -5.01, -10},  {6, 14.0, -10}, {7, 15.01, 0}, {8, -20, 0}};
+  const double pts[][3] = {{0, 0, 0},       {1, 5, -10},    {2, 14.9, -10}, {3, 15.01, 10}, {4, -4.9, 10},
+                           {5, -5.01, -10}, {6, 14.0, -10}, {7, 15.01, 0},  {8, -20, 0}};
   Commands out = chans.MakeCommands();
   for (const auto& q : pts) {
     WorldView w;
@@ -187,7 +188,7 @@ TEST(ManoeuvreHulls, LinearMarinerSteadyTurnAnalytic) {
   const auto& m = run.turning;
   ASSERT_TRUE(m.steady);
   EXPECT_NEAR(m.steady_r, r, 1e-6);
-  EXPECT_NEAR(2 * m.u_steady / m.steady_r, 2.0 / r, 1e-5);   // 2 u / r' = 3.1347 L
+  EXPECT_NEAR(2 * m.u_steady / m.steady_r, 2.0 / r, 1e-5);  // 2 u / r' = 3.1347 L
   EXPECT_NEAR(2 * m.u_steady / m.steady_r, 3.13, 0.01);     // digest: about 3.13 L
   EXPECT_NEAR(m.steady_diameter_L, 2 * std::hypot(1.0, v) / r, 1e-5);
   EXPECT_NEAR(m.steady_diameter_rate_L, m.steady_diameter_L, 1e-6);

@@ -20,12 +20,15 @@ namespace {
 std::string Kvlcc2() { return SourcePath("hulls/kvlcc2_l7/kvlcc2_l7.yaml"); }
 
 // A one-vessel KVLCC2 scenario file in a temporary directory with the given vessel lines.
-std::string WriteScenario(const std::string& name, const std::string& vessel_lines, const std::string& extra = "") {
+std::string WriteScenario(const std::string& name, const std::string& vessel_lines,
+                          const std::string& extra = "") {
   const fs::path dir = fs::temp_directory_path() / fs::unique_path("helmsman-oc-%%%%%%%%");
   fs::create_directories(dir);
   const std::string path = (dir / (name + ".yaml")).string();
-  std::ofstream(path) << "scenario: " << name << "\ntime: {integrator: rk4, dt_T: 0.02, t_end_T: 1.0}\nvessels:\n"
-                      << "  - name: ship\n    hull: \"" << Kvlcc2() << "\"\n" << vessel_lines << extra;
+  std::ofstream(path) << "scenario: " << name
+                      << "\ntime: {integrator: rk4, dt_T: 0.02, t_end_T: 1.0}\nvessels:\n"
+                      << "  - name: ship\n    hull: \"" << Kvlcc2() << "\"\n"
+                      << vessel_lines << extra;
   return path;
 }
 
@@ -36,7 +39,8 @@ std::string WriteScenario(const std::string& name, const std::string& vessel_lin
 // the rudder at 0 (F_N = 0 at v_R = 0 only; here v != 0, so the rudder acts: the test takes
 // the external forces from the run's own signals and checks the hull alone).
 TEST(MmgHull, NondimensionalStatesAgainstTheSiCore) {
-  const std::string path = WriteScenario("mmg_state", "    initial: {u: 0.9, v: -0.05, r: 0.2}\n    commands: {propeller_rps: 0}\n");
+  const std::string path = WriteScenario(
+      "mmg_state", "    initial: {u: 0.9, v: -0.05, r: 0.2}\n    commands: {propeller_rps: 0}\n");
   auto s = helmsman::Scenario::Load(path, Host());
   auto d = s->AllocateData();
   std::vector<double> dx(s->state_size());
@@ -48,7 +52,8 @@ TEST(MmgHull, NondimensionalStatesAgainstTheSiCore) {
   helmsman::mmg::HullParams p;  // the KVLCC2 L7 defaults = the hull file's values
   const auto h = helmsman::mmg::HullForces(p, u, v, r);
   const auto& sig = d->signals[0];
-  const Eigen::Vector3d a = helmsman::mmg::Accelerations(p, u, v, r, h.X_H + sig.X, h.Y_H + sig.Y, h.N_H + sig.N);
+  const Eigen::Vector3d a =
+      helmsman::mmg::Accelerations(p, u, v, r, h.X_H + sig.X, h.Y_H + sig.Y, h.N_H + sig.N);
   // du/dT = (du/dt) L / U0^2 = (du/dt) * 7 / 1.390041 = (du/dt) * 5.0358227, dv/dT likewise,
   // dr/dT = (dr/dt) L^2 / U0^2 = (dr/dt) * 35.250759.
   const double k = 7.0 / 1.390041;
@@ -75,7 +80,8 @@ TEST(Thruster, ForcesFromItsState) {
   const std::string path = WriteScenario(
       "thruster_state",
       "    commands: {propeller_rps: 0}\n"
-      "    actuators:\n      - {type: steering_machine}\n      - {type: mmg_propeller}\n      - {type: mmg_rudder}\n"
+      "    actuators:\n      - {type: steering_machine}\n      - {type: mmg_propeller}\n      - {type: "
+      "mmg_rudder}\n"
       "      - {type: tunnel_thruster, id: bow, command: bow_percent, max_thrust_N: 30, x_L: 0.45}\n"
       "    initial_states: {bow.thrust_percent: 50}\n");
   auto s = helmsman::Scenario::Load(path, Host());
@@ -95,7 +101,8 @@ TEST(MultiActuator, TwoRuddersAndABowThrusterByName) {
   const auto ta = a->Col("t_s"), pa = a->Col("ship.psi_deg");
   const auto port = a->Col("ship.port_gear.delta_deg"), stbd = a->Col("ship.stbd_gear.delta_deg");
   ASSERT_GT(ta.size(), 100u);
-  for (std::size_t i = 0; i < port.size(); ++i) ASSERT_DOUBLE_EQ(port[i], stbd[i]) << "both gears get one command";
+  for (std::size_t i = 0; i < port.size(); ++i)
+    ASSERT_DOUBLE_EQ(port[i], stbd[i]) << "both gears get one command";
   // The turn is made: 20 deg to starboard, settling by t = 100 s (observed: 19.928 deg at
   // 100 s, overshoot 5.02 deg with the rudders alone; tolerances 0.1 deg and 6 deg).
   double psi_at_100 = NAN, psi_max = -1e9;
@@ -125,8 +132,9 @@ TEST(MultiActuator, TwoRuddersAndABowThrusterByName) {
 // commands on both gears, forces summed (linear in A_R): derivatives agree to round-off.
 TEST(MultiActuator, TwoHalfRuddersEqualOneRudder) {
   const std::string one = WriteScenario(
-      "one", "    initial: {u: 0.95, v: 0.02, r: -0.1}\n    commands: {propeller_rps: 11, rudder_deg: 12}\n"
-             "    initial_states: {steering_machine.delta_deg: 12}\n");
+      "one",
+      "    initial: {u: 0.95, v: 0.02, r: -0.1}\n    commands: {propeller_rps: 11, rudder_deg: 12}\n"
+      "    initial_states: {steering_machine.delta_deg: 12}\n");
   const std::string two = WriteScenario(
       "two",
       "    initial: {u: 0.95, v: 0.02, r: -0.1}\n    commands: {propeller_rps: 11, a_deg: 12, b_deg: 12}\n"
@@ -149,15 +157,20 @@ TEST(MultiActuator, TwoHalfRuddersEqualOneRudder) {
 
 // Channel errors at the file, line and key.
 TEST(Channels, ReaderBeforeWriterAndUnsetRequiredCommand) {
-  const std::string order = WriteScenario(
-      "order", "    commands: {propeller_rps: 10}\n    actuators:\n      - {type: steering_machine}\n"
-               "      - {type: mmg_rudder}\n      - {type: mmg_propeller}\n");
+  const std::string order =
+      WriteScenario("order",
+                    "    commands: {propeller_rps: 10}\n    actuators:\n      - {type: steering_machine}\n"
+                    "      - {type: mmg_rudder}\n      - {type: mmg_propeller}\n");
   const std::string m1 = MessageOf<helmsman::ConfigError>([&] { helmsman::Scenario::Load(order, Host()); });
-  EXPECT_NE(m1.find("order.yaml:9:16: error: vessels[0].actuators[1].type: "), std::string::npos) << m1;  // mmg_rudder's type
-  EXPECT_NE(m1.find("reads signal 'mmg_propeller.n_rps', which an actuator listed after it writes"), std::string::npos) << m1;
+  EXPECT_NE(m1.find("order.yaml:9:16: error: vessels[0].actuators[1].type: "), std::string::npos)
+      << m1;  // mmg_rudder's type
+  EXPECT_NE(m1.find("reads signal 'mmg_propeller.n_rps', which an actuator listed after it writes"),
+            std::string::npos)
+      << m1;
   const std::string unset = WriteScenario("unset", "    initial: {u: 1}\n");
   const std::string m2 = MessageOf<helmsman::ConfigError>([&] { helmsman::Scenario::Load(unset, Host()); });
-  EXPECT_NE(m2.find("command 'propeller_rps' [rps] read by actuator 'mmg_propeller' is set by nothing"), std::string::npos)
+  EXPECT_NE(m2.find("command 'propeller_rps' [rps] read by actuator 'mmg_propeller' is set by nothing"),
+            std::string::npos)
       << m2;
 }
 
@@ -216,12 +229,15 @@ TEST(Container4Dof, ApproachAndRollInATurn) {
   // with speed squared: -5.04 * (7.0 / 8.3767)^2 = -3.52 deg at 7.0 m/s).
   std::ostringstream extra;
   extra.precision(17);
-  extra << "    initial: {u: 1.0}\n    commands: {shaft_rpm: " << h.approach.command_value << ", rudder_deg: -10}\n";
+  extra << "    initial: {u: 1.0}\n    commands: {shaft_rpm: " << h.approach.command_value
+        << ", rudder_deg: -10}\n";
   const fs::path dir = fs::temp_directory_path() / fs::unique_path("helmsman-oc-%%%%%%%%");
   fs::create_directories(dir);
   const std::string path = (dir / "ct.yaml").string();
-  std::ofstream(path) << "scenario: ct\ntime: {integrator: rk4, dt_T: 0.02, t_end_T: 40}\nvessels:\n  - name: ship\n    hull: \""
-                      << SourcePath("hulls/container_4dof/container_4dof.yaml") << "\"\n" << extra.str();
+  std::ofstream(path) << "scenario: ct\ntime: {integrator: rk4, dt_T: 0.02, t_end_T: 40}\nvessels:\n  - "
+                         "name: ship\n    hull: \""
+                      << SourcePath("hulls/container_4dof/container_4dof.yaml") << "\"\n"
+                      << extra.str();
   auto r = RunScenario(path);
   const auto roll = r->Col("ship.roll_deg"), psi = r->Col("ship.psi_deg");
   EXPECT_GT(psi.back(), 360.0);  // turning to starboard
@@ -238,8 +254,9 @@ TEST(NewHulls, ManoeuvresConvergedInTheStep) {
     const char* hull;
     double advance, tactical, os1, os2;  // at dt_T = 0.02 (this implementation, RK4)
   };
-  for (const Case& c : {Case{"hulls/kvlcc2_l7/kvlcc2_l7.yaml", 3.081331, 3.118351, 5.110467, 13.803640},
-                        Case{"hulls/container_4dof/container_4dof.yaml", 5.728070, 8.479751, 3.722248, 4.574406}}) {
+  for (const Case& c :
+       {Case{"hulls/kvlcc2_l7/kvlcc2_l7.yaml", 3.081331, 3.118351, 5.110467, 13.803640},
+        Case{"hulls/container_4dof/container_4dof.yaml", 5.728070, 8.479751, 3.722248, 4.574406}}) {
     SCOPED_TRACE(c.hull);
     const HullInfo h = ProbeHull(Host(), SourcePath(c.hull));
     const auto t2 = RunManoeuvre(Host(), h, "turning_circle", 0.02, "").turning;
@@ -248,8 +265,12 @@ TEST(NewHulls, ManoeuvresConvergedInTheStep) {
     EXPECT_NEAR(t2.tactical_diameter_L, c.tactical, 1e-5);
     EXPECT_NEAR(t2.advance_L, t1.advance_L, 2e-4);
     EXPECT_NEAR(t2.tactical_diameter_L, t1.tactical_diameter_L, 2e-4);
-    const auto z2 = RunManoeuvre(Host(), h, "zigzag_10_10", 0.02, "", "starboard", helmsman::manoeuvre::kNaN, 0.04).zigzag;
-    const auto z1 = RunManoeuvre(Host(), h, "zigzag_10_10", 0.01, "", "starboard", helmsman::manoeuvre::kNaN, 0.04).zigzag;
+    const auto z2 =
+        RunManoeuvre(Host(), h, "zigzag_10_10", 0.02, "", "starboard", helmsman::manoeuvre::kNaN, 0.04)
+            .zigzag;
+    const auto z1 =
+        RunManoeuvre(Host(), h, "zigzag_10_10", 0.01, "", "starboard", helmsman::manoeuvre::kNaN, 0.04)
+            .zigzag;
     EXPECT_NEAR(z2.first_overshoot_deg, c.os1, 1e-5);
     EXPECT_NEAR(z2.second_overshoot_deg, c.os2, 1e-5);
     EXPECT_NEAR(z2.first_overshoot_deg, z1.first_overshoot_deg, 0.01);

@@ -57,8 +57,9 @@ TEST(PluginLoading, RealPluginsLoad) {
 TEST(PluginLoading, NoManifest) {
   PluginHost host;
   EXPECT_EQ(LoadError(host, kNoManifest),
-            kNoManifest + ": not a Helmsman plugin: no 'helmsman_plugin_manifest' symbol; define one with "
-                          "HELMSMAN_PLUGIN(name, version, register_fn)");
+            kNoManifest +
+                ": not a Helmsman plugin: no 'helmsman_plugin_manifest' symbol; define one with "
+                "HELMSMAN_PLUGIN(name, version, register_fn)");
   EXPECT_TRUE(host.libraries().empty());
 }
 
@@ -73,16 +74,16 @@ TEST(PluginLoading, WrongRegistrySize) {
   PluginHost host;
   const std::string n = std::to_string(sizeof(helmsman::Registry));
   const std::string n8 = std::to_string(sizeof(helmsman::Registry) + 8);
-  EXPECT_EQ(LoadError(host, kWrongSize),
-            kWrongSize + ": plugin saw sizeof(Registry) = " + n8 + ", framework has " + n + "; rebuild the plugin");
+  EXPECT_EQ(LoadError(host, kWrongSize), kWrongSize + ": plugin saw sizeof(Registry) = " + n8 +
+                                             ", framework has " + n + "; rebuild the plugin");
 }
 
 TEST(PluginLoading, WrongBuildFingerprint) {
   PluginHost host;
   const std::string m = LoadError(host, kWrongFingerprint);
-  EXPECT_EQ(m, kWrongFingerprint + ": build fingerprint 'gcc-0.0 cxx-199711L eigen-0.0.0 ptr-8' differs from the "
-                                   "framework's '" HELMSMAN_BUILD_FINGERPRINT
-                                   "'; rebuild the plugin with the same compiler");
+  EXPECT_EQ(m, kWrongFingerprint +
+                   ": build fingerprint 'gcc-0.0 cxx-199711L eigen-0.0.0 ptr-8' differs from the "
+                   "framework's '" HELMSMAN_BUILD_FINGERPRINT "'; rebuild the plugin with the same compiler");
 }
 
 TEST(PluginLoading, DuplicateTypeNamesBothLibraries) {
@@ -128,7 +129,10 @@ TEST(PluginLoading, NotASharedLibrary) {
   EXPECT_EQ(m.rfind(fake + ": cannot load library: ", 0), 0u) << m;
   EXPECT_TRUE(Contains(m, "; check that it was built for this Helmsman")) << m;
   // LoadDirectory picks it up by its name and fails the same way.
-  EXPECT_EQ(MessageOf<PluginError>([&] { host.LoadDirectory(dir.str()); }).rfind(fake + ": cannot load library: ", 0), 0u);
+  EXPECT_EQ(MessageOf<PluginError>([&] {
+              host.LoadDirectory(dir.str());
+            }).rfind(fake + ": cannot load library: ", 0),
+            0u);
 }
 
 TEST(PluginLoading, MissingLibraryFile) {
@@ -141,9 +145,10 @@ TEST(PluginLoading, MissingLibraryFile) {
 TEST(PluginLoading, MissingDirectory) {
   PluginHost host;
   const std::string d = kGoodDir + "/no_such_dir";
-  EXPECT_EQ(MessageOf<PluginError>([&] { host.LoadDirectory(d); }),
-            d + ": plugin directory does not exist; build the plugins first (tools/setup) or pass an existing "
-                "--plugin-dir");
+  EXPECT_EQ(
+      MessageOf<PluginError>([&] { host.LoadDirectory(d); }),
+      d + ": plugin directory does not exist; build the plugins first (tools/setup) or pass an existing "
+          "--plugin-dir");
 }
 
 TEST(PluginLoading, DirectoryLoadsOnlyPluginNamedFiles) {
@@ -167,7 +172,8 @@ TEST(PluginLoading, GoodPluginByDirectoryAndManifest) {
   EXPECT_FALSE(host.registry().Has("Actuator", "rudder_servo"));
   // Loading the same library twice registers its types twice: a duplicate error.
   const std::string m = LoadError(host, kGood);
-  EXPECT_TRUE(Contains(m, "duplicate type: Actuator 'test_fixed_rudder' is already registered by " + kGood)) << m;
+  EXPECT_TRUE(Contains(m, "duplicate type: Actuator 'test_fixed_rudder' is already registered by " + kGood))
+      << m;
 }
 
 // A scenario names the test plugin under `plugins:`; its types then run like built-in ones.
@@ -230,7 +236,9 @@ TEST(PluginLoading, UnknownTypeListsKnownTypesIncludingPluginTypes) {
   for (const auto& k : host.registry().Known("Actuator")) list += (list.empty() ? "" : ", ") + k;
   EXPECT_TRUE(Contains(list, "test_fixed_rudder")) << list;
   EXPECT_TRUE(Contains(list, "rudder_servo")) << list;
-  EXPECT_EQ(m, path + ":8:15: error: vessels[0].actuators[0].type: unknown Actuator type 'test_fixed_ruder'; known types: " +
+  EXPECT_EQ(m, path +
+                   ":8:15: error: vessels[0].actuators[0].type: unknown Actuator type 'test_fixed_ruder'; "
+                   "known types: " +
                    list);
 }
 
@@ -266,19 +274,22 @@ TEST(PluginLoading, RequiredChannelsMustBeConnected) {
   };
   // A required signal with no writer at all.
   std::string f = DataPath("bad_channel_required_signal.yaml");
-  EXPECT_EQ(error(f), f + ":11:15: error: vessels[0].actuators[0].type: actuator 'test_required_reader' "
-                          "(test_required_reader) reads signal 'test_level' [1], which no component of vessel 'A' "
-                          "writes; add the actuator that writes it before this one; signals written now: (none)");
+  EXPECT_EQ(error(f),
+            f + ":11:15: error: vessels[0].actuators[0].type: actuator 'test_required_reader' "
+                "(test_required_reader) reads signal 'test_level' [1], which no component of vessel 'A' "
+                "writes; add the actuator that writes it before this one; signals written now: (none)");
   // Its writer listed after the reader.
   f = DataPath("bad_channel_signal_order.yaml");
-  EXPECT_EQ(error(f), f + ":11:15: error: vessels[0].actuators[0].type: actuator 'test_required_reader' "
-                          "(test_required_reader) reads signal 'test_level', which an actuator listed after it writes; "
-                          "list the writer before the reader under 'actuators:'");
+  EXPECT_EQ(error(f),
+            f + ":11:15: error: vessels[0].actuators[0].type: actuator 'test_required_reader' "
+                "(test_required_reader) reads signal 'test_level', which an actuator listed after it writes; "
+                "list the writer before the reader under 'actuators:'");
   // Written, but the required command is set by nothing (no `commands:` entry, law or event).
   f = DataPath("bad_channel_required_command.yaml");
-  EXPECT_EQ(error(f), f + ":6:5: error: vessels[0]: command 'test_demand' [1] read by actuator 'test_required_reader' "
-                          "is set by nothing; give it a value under 'commands:' or add a guidance law or event that "
-                          "writes it");
+  EXPECT_EQ(error(f),
+            f + ":6:5: error: vessels[0]: command 'test_demand' [1] read by actuator 'test_required_reader' "
+                "is set by nothing; give it a value under 'commands:' or add a guidance law or event that "
+                "writes it");
   // Connected: the reader sees the command and the signal (2 * 3); the signals with a writer
   // are recorded as <vessel>.sig.<name>, the command as <vessel>.cmd.<name>.
   auto s = helmsman::Scenario::Load(f, host, {"vessels[0].commands={test_demand: 2.0}"});

@@ -140,8 +140,8 @@ inline CommandResult RunCommand(const std::string& cmdline, const std::string& c
   TempDir io;
   const std::string o = io / "stdout", e = io / "stderr";
   // The CLI also reads HELMSMAN_PLUGIN_PATH; unset it so only the build tree's plugins load.
-  const std::string full = "cd " + ShellQuote(cwd) + " && env -u HELMSMAN_PLUGIN_PATH " + cmdline +
-                           " >" + ShellQuote(o) + " 2>" + ShellQuote(e);
+  const std::string full = "cd " + ShellQuote(cwd) + " && env -u HELMSMAN_PLUGIN_PATH " + cmdline + " >" +
+                           ShellQuote(o) + " 2>" + ShellQuote(e);
   CommandResult r;
   const int status = std::system(full.c_str());
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
@@ -159,8 +159,8 @@ inline bool Contains(const std::string& hay, const std::string& needle) {
 inline std::string JsonFields(const std::string& file, const std::string& expr) {
   TempDir cwd;
   auto r = RunCommand("/usr/bin/python3 -c " +
-                          ShellQuote("import json,sys; d=json.load(open(sys.argv[1])); print(" + expr + ")") + " " +
-                          ShellQuote(file),
+                          ShellQuote("import json,sys; d=json.load(open(sys.argv[1])); print(" + expr + ")") +
+                          " " + ShellQuote(file),
                       cwd.str());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return r.out;

@@ -88,7 +88,7 @@ TEST(Integrators, ExactForPolynomialsOfTheirOrder) {
   for (const char* s : {"rk4", "rk_gill"}) {
     auto st = helmsman::MakeStepper(s);
     std::vector<double> y{0.0};
-    st->Step(cubic, 1.0, 0.5, y);                      // int_1^1.5 x^3 = (1.5^4 - 1)/4
+    st->Step(cubic, 1.0, 0.5, y);  // int_1^1.5 x^3 = (1.5^4 - 1)/4
     EXPECT_NEAR(y[0], (std::pow(1.5, 4) - 1) / 4, 1e-15) << s;
   }
   auto tz = helmsman::MakeStepper("trapz");
@@ -109,7 +109,8 @@ TEST(Integrators, UnknownNameListsKnownOnes) {
 TEST(Integrators, UnknownNameInScenarioHasFileLineCol) {
   const std::string f = DataPath("bad_integrator.yaml");
   const std::string m = MessageOf<helmsman::ConfigError>([&] { helmsman::Scenario::Load(f, Host()); });
-  EXPECT_EQ(m, f + ":5:15: error: time.integrator: unknown integrator 'rk5'; known integrators: euler, rk4, rk_gill, trapz");
+  EXPECT_EQ(m, f + ":5:15: error: time.integrator: unknown integrator 'rk5'; known integrators: euler, rk4, "
+                   "rk_gill, trapz");
 }
 
 // Every scheme runs a scenario; the rudder-servo rate-limited phase is linear in T, which all

@@ -29,8 +29,7 @@ struct MarinerFixture : ::testing::Test {
   void SetUp() override {
     ConfigNode norm = yaml.Child("normalisation");
     helmsman::HullContext ctx{&yaml, helmsman::LoadHullGeometry(yaml.Path("geometry")),
-                              norm.Number("length_ft"), norm.Number("speed_kt"),
-                              norm.Number("time_scale_s")};
+                              norm.Number("length_ft"), norm.Number("speed_kt"), norm.Number("time_scale_s")};
     hull = std::make_unique<Linear3Dof>(ctx);
     ch = std::make_unique<StandaloneChannels>(std::vector<helmsman::ChannelSpec>{}, hull->SignalsRead());
     hull->Connect(*ch);
@@ -85,10 +84,10 @@ TEST_F(MarinerFixture, CodeFormCoefficients) {
   EXPECT_NEAR(c.B22, 0.00227, 1e-15);
   EXPECT_NEAR(c.A33, 0.0085, 1e-15);
   EXPECT_NEAR(c.B33, 0.0012, 1e-15);
-  EXPECT_NEAR(c.KA1, +0.0027, 1e-15);   // KA1 = -YDELR = +0.0027 (not negated twice)
+  EXPECT_NEAR(c.KA1, +0.0027, 1e-15);  // KA1 = -YDELR = +0.0027 (not negated twice)
   EXPECT_NEAR(c.KB1, -0.00126, 1e-15);
   EXPECT_EQ(c.KC1, 0.0);
-  EXPECT_NEAR(c.NC, 0.0012, 1e-15);     // NC = -Xu * u0
+  EXPECT_NEAR(c.NC, 0.0012, 1e-15);  // NC = -Xu * u0
   // D = 0.015*0.00068 - 0.000197*0.00027 = 1.014681e-5 exactly in decimal.
   EXPECT_NEAR(c.D, 1.014681e-5, 1e-5 * kRoundoff);
   // Normalisation comes through to the Hull base class.
@@ -240,8 +239,9 @@ TEST(Linear3DofErrors, SingularMassMatrixAndPositiveSurgeMass) {
   };
   // Yrdot = -0.015 and Nvdot = -0.00068 make A21 = A11 and A12 = A22, so that
   // D = A11*A22 - A12*A21 = 0 exactly in floating point.
-  std::string m = MessageOf<helmsman::ConfigError>(
-      [&] { make({"coefficients.Yrdot=-0.015", "coefficients.Nvdot=-0.00068"}); });
+  std::string m = MessageOf<helmsman::ConfigError>([&] {
+    make({"coefficients.Yrdot=-0.015", "coefficients.Nvdot=-0.00068"});
+  });
   EXPECT_TRUE(Contains(m, "coefficients: the sway-yaw mass matrix is singular")) << m;
   EXPECT_TRUE(Contains(m, hull_path)) << m;
   m = MessageOf<helmsman::ConfigError>([&] { make({"coefficients.Xudot_minus_m=0.0085"}); });

@@ -22,7 +22,11 @@ std::string RunError(const std::vector<std::string>& overrides, helmsman::Record
 TEST(Numerical, BlowupLimitGivesTimeAndState) {
   // x_L starts at 5 L, far above a limit of 1e-3: caught after the very first step.
   const std::string m = RunError({"time.blowup_limit=1e-3"});
-  EXPECT_EQ(m.rfind(SourcePath(kTurn) + ": numerical error at T = 0.04 (t = 0.833906 s), step 1: state 'A.x_L' = ", 0), 0u) << m;
+  EXPECT_EQ(
+      m.rfind(SourcePath(kTurn) + ": numerical error at T = 0.04 (t = 0.833906 s), step 1: state 'A.x_L' = ",
+              0),
+      0u)
+      << m;
   EXPECT_TRUE(Contains(m, "exceeds the blow-up limit 0.001")) << m;
   EXPECT_TRUE(Contains(m, "; reduce dt_T or check the model. State: A.x_L=")) << m;
   for (const char* n : {"A.y_L=", "A.psi_rad=", "A.u=", "A.v=", "A.r=", "A.rudder_servo.delta_deg="})
@@ -32,7 +36,8 @@ TEST(Numerical, BlowupLimitGivesTimeAndState) {
 TEST(Numerical, HugeStepBlowsUp) {
   // dt_T = 10: the fast sway-yaw mode (-3.72/T) gives an RK4 amplification factor
   // R(-37.2) ~ 7e4 per step, so |v|, |r| pass 1e6 within a few steps once the rudder moves.
-  const std::string m = RunError({"time.dt_T=10", "time.t_end_T=400", "events[0].from_T=0", "events[0].to_T=10"});
+  const std::string m =
+      RunError({"time.dt_T=10", "time.t_end_T=400", "events[0].from_T=0", "events[0].to_T=10"});
   EXPECT_TRUE(Contains(m, "numerical error at T = ")) << m;
   EXPECT_TRUE(Contains(m, "exceeds the blow-up limit 1000000")) << m;
   EXPECT_TRUE(Contains(m, "State: A.x_L=")) << m;
@@ -40,8 +45,8 @@ TEST(Numerical, HugeStepBlowsUp) {
 
 TEST(Numerical, InfinityIsReportedAsNotFinite) {
   // With the blow-up limit out of the way the state overflows to inf/nan.
-  const std::string m =
-      RunError({"time.dt_T=10", "time.t_end_T=4000", "time.blowup_limit=1e308", "events[0].from_T=0", "events[0].to_T=10"});
+  const std::string m = RunError({"time.dt_T=10", "time.t_end_T=4000", "time.blowup_limit=1e308",
+                                  "events[0].from_T=0", "events[0].to_T=10"});
   EXPECT_TRUE(Contains(m, "numerical error at T = ")) << m;
   EXPECT_TRUE(Contains(m, " is not finite; reduce dt_T or check the model")) << m;
 }

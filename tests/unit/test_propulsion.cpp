@@ -13,11 +13,11 @@ namespace {
 constexpr double kKt = 15.0;  // kt per unit u1
 
 // Program #3 constants (seed lines 6305-6330) as written in the test YAML.
-constexpr double kK = 0.9877272727272727;  // UF/A = 21.73/22.0
-constexpr double kG = 0.092;               // 1/s
-constexpr double kDelay = 4.88;            // s
-constexpr double kBase = 1.35;             // SPDDER = 20.25 kt
-constexpr double kU0 = 1.3333333333333333; // UIC = 20 kt
+constexpr double kK = 0.9877272727272727;       // UF/A = 21.73/22.0
+constexpr double kG = 0.092;                    // 1/s
+constexpr double kDelay = 4.88;                 // s
+constexpr double kBase = 1.35;                  // SPDDER = 20.25 kt
+constexpr double kU0 = 1.3333333333333333;      // UIC = 20 kt
 constexpr double kDemand = 1.4666666666666667;  // 22 kt from t = 10 s
 
 // Response of y' = g (r(T) - y), y(-inf) = 0, to a unit ramp from 0 at ta to 1 at tb.
@@ -55,7 +55,7 @@ TEST(Propulsion, Program3StepMatchesFirstOrderPlusDelay) {
   while (static_cast<double>(k0) * h < from_T) ++k0;
   const double P = kDelay / luc;
   const double ta = (k0 - 1) * h + P, tb = k0 * h + P;
-  const double g = kG * luc;  // 1/T
+  const double g = kG * luc;         // 1/T
   const double A = kDemand - kBase;  // the part of the demand that goes through the delay
   // The 0.0015 kt mismatch (digest §4): the undelayed part K*SPDDER = 20.0015 kt is not
   // UIC = 20.0 kt, so the speed creeps up by 0.0015 (1 - exp(-G t)) kt from t = 0.

@@ -36,9 +36,9 @@ namespace {
 
 // What a child process reported: the message of the error it caught, or how it ended.
 struct Outcome {
-  std::string text;      // the error's what(), prefixed "ConfigError: " / "PluginError: " / ...
-  bool finished = false; // exited by itself before the deadline
-  int signal = 0;        // the signal that killed it (0: none)
+  std::string text;       // the error's what(), prefixed "ConfigError: " / "PluginError: " / ...
+  bool finished = false;  // exited by itself before the deadline
+  int signal = 0;         // the signal that killed it (0: none)
   double seconds = 0;
 };
 
@@ -75,7 +75,8 @@ Outcome Isolated(const std::function<void()>& f, double limit_s = 10) {
   Outcome o;
   char buf[4096];
   for (;;) {
-    const double left = limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double left =
+        limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (left <= 0) break;
     pollfd p{fds[0], POLLIN, 0};
     if (::poll(&p, 1, static_cast<int>(left * 1000) + 1) <= 0) continue;
@@ -104,7 +105,8 @@ Outcome Isolated(const std::function<void()>& f, double limit_s = 10) {
 
 // Checks that the child finished in time (no crash, no hang) and returns its message.
 std::string Message(const Outcome& o, double limit_s = 5) {
-  EXPECT_TRUE(o.finished) << (o.signal ? "crashed with signal " + std::to_string(o.signal) : "did not finish in time");
+  EXPECT_TRUE(o.finished) << (o.signal ? "crashed with signal " + std::to_string(o.signal)
+                                       : "did not finish in time");
   EXPECT_LT(o.seconds, limit_s) << o.text;
   return o.text;
 }
@@ -119,8 +121,11 @@ std::string Scenario1(const std::string& hull = MarinerHull(), const std::string
          "time: {integrator: rk4, dt_T: 0.04, t_end_T: 1.0}\n"
          "vessels:\n"
          "  - name: A\n"
-         "    hull: " + hull + "\n"
-         "    actuators: [{type: rudder_servo}]\n" + extra;
+         "    hull: " +
+         hull +
+         "\n"
+         "    actuators: [{type: rudder_servo}]\n" +
+         extra;
 }
 
 // A copy of the Mariner hull (YAML and URDF) in `dir`, with `edit` applied to the YAML text.
@@ -147,14 +152,16 @@ TEST(Robustness, AliasCycleInScenario) {
   TempDir d;
   const std::string f = d / "cycle.yaml";
   WriteFile(f, "scenario: cyc\ntype: &a {x: *a}\n");
-  EXPECT_EQ(LoadScenarioError(f), "ConfigError: " + f +
-                                      ":2:14: error: type.x: alias '*a' is inside the node of its own anchor '&a' (a "
-                                      "cycle); an alias may only repeat a complete node written before it");
+  EXPECT_EQ(LoadScenarioError(f),
+            "ConfigError: " + f +
+                ":2:14: error: type.x: alias '*a' is inside the node of its own anchor '&a' (a "
+                "cycle); an alias may only repeat a complete node written before it");
   // deeper inside, in a list
   WriteFile(f, Scenario1(MarinerHull(), "events:\n  - &ev {type: command_pulse, more: [1, *ev]}\n"));
-  EXPECT_EQ(LoadScenarioError(f), "ConfigError: " + f +
-                                      ":8:41: error: events[0].more[1]: alias '*ev' is inside the node of its own "
-                                      "anchor '&ev' (a cycle); an alias may only repeat a complete node written before it");
+  EXPECT_EQ(LoadScenarioError(f),
+            "ConfigError: " + f +
+                ":8:41: error: events[0].more[1]: alias '*ev' is inside the node of its own "
+                "anchor '&ev' (a cycle); an alias may only repeat a complete node written before it");
 }
 
 TEST(Robustness, AliasCycleInHullFile) {
@@ -164,16 +171,19 @@ TEST(Robustness, AliasCycleInHullFile) {
   WriteFile(f, Scenario1(hull));
   const std::string m = LoadScenarioError(f);
   EXPECT_TRUE(Contains(m, hull + ":")) << m;
-  EXPECT_TRUE(Contains(m, ": error: extra[1].again: alias '*h' is inside the node of its own anchor '&h' (a cycle)")) << m;
+  EXPECT_TRUE(
+      Contains(m, ": error: extra[1].again: alias '*h' is inside the node of its own anchor '&h' (a cycle)"))
+      << m;
 }
 
 TEST(Robustness, AliasCycleInSetValue) {
   const std::string turn = SourcePath("configs/uhrin1976/reference_turn.yaml");
   const std::string m = LoadScenarioError(turn, {"description=&a [*a]"});
-  EXPECT_EQ(m, "ConfigError: " + turn + ": error: --set description=&a [*a]: the value is refused ([0]: "
-                                        "alias '*a' is inside the node of its own anchor '&a' (a cycle); an alias may "
-                                        "only repeat a complete node written before it); write --set key.path=value, "
-                                        "e.g. --set time.t_end_T=10");
+  EXPECT_EQ(m, "ConfigError: " + turn +
+                   ": error: --set description=&a [*a]: the value is refused ([0]: "
+                   "alias '*a' is inside the node of its own anchor '&a' (a cycle); an alias may "
+                   "only repeat a complete node written before it); write --set key.path=value, "
+                   "e.g. --set time.t_end_T=10");
 }
 
 // --- 2. "billion laughs": aliases that expand to 10^10 nodes --------------------------
@@ -191,9 +201,10 @@ TEST(Robustness, BillionLaughs) {
   WriteFile(f, y);
   const std::string m = LoadScenarioError(f);
   // l0..l4 hold 123455 nodes, l5 (1111111) passes 10^6 in all at its eighth alias
-  EXPECT_EQ(m, "ConfigError: " + f + ":7:45: error: l5[7]: alias '*l4' makes the document hold more than 1000000 "
-                                     "nodes with its aliases expanded; at most 1000000 nodes (aliases count as often as "
-                                     "they are used)");
+  EXPECT_EQ(m, "ConfigError: " + f +
+                   ":7:45: error: l5[7]: alias '*l4' makes the document hold more than 1000000 "
+                   "nodes with its aliases expanded; at most 1000000 nodes (aliases count as often as "
+                   "they are used)");
 }
 
 // --- 3. size and nesting limits; unknown keys are reported in linear time ---------------
@@ -220,7 +231,9 @@ TEST(Robustness, ManyUnknownKeysListedUpToALimit) {
   while (y.size() < InputLimits::kYamlBytes - 100) y += "unknown_key_" + std::to_string(n++) + ": 1\n";
   WriteFile(f, y);
   const std::string m = LoadScenarioError(f);
-  EXPECT_TRUE(Contains(m, f + ":7:1: error: (top level): key 'unknown_key_0' is not a parameter; known keys: ")) << m;
+  EXPECT_TRUE(
+      Contains(m, f + ":7:1: error: (top level): key 'unknown_key_0' is not a parameter; known keys: "))
+      << m;
   EXPECT_TRUE(Contains(m, f + ":26:1: error: (top level): key 'unknown_key_19' is not a parameter")) << m;
   EXPECT_FALSE(Contains(m, "'unknown_key_20'")) << "at most 20 are listed";
   EXPECT_TRUE(Contains(m, "\n" + f + ": error: " + std::to_string(n - 20) +
@@ -235,11 +248,15 @@ TEST(Robustness, ManyDuplicateKeysListedUpToALimit) {
   for (int i = 0; i < 30; ++i) y += "scenario: again\n";
   WriteFile(f, y);
   const std::string m = LoadScenarioError(f);
-  EXPECT_TRUE(Contains(m, "ConfigError: " + f + ":7:1: error: scenario: duplicate key (first at line 1); each key may "
-                                                "appear once\n")) << m;
+  EXPECT_TRUE(Contains(m, "ConfigError: " + f +
+                              ":7:1: error: scenario: duplicate key (first at line 1); each key may "
+                              "appear once\n"))
+      << m;
   EXPECT_TRUE(Contains(m, f + ":26:1: error: scenario: duplicate key")) << m;
   EXPECT_FALSE(Contains(m, f + ":27:1:")) << m;
-  EXPECT_TRUE(Contains(m, "\n" + f + ": error: 10 more duplicate keys are not listed; fix the ones above first")) << m;
+  EXPECT_TRUE(
+      Contains(m, "\n" + f + ": error: 10 more duplicate keys are not listed; fix the ones above first"))
+      << m;
 }
 
 TEST(Robustness, DeepYamlNesting) {
@@ -248,7 +265,9 @@ TEST(Robustness, DeepYamlNesting) {
   WriteFile(f, "scenario: deep\nx: " + std::string(100, '[') + std::string(100, ']') + "\n");
   const std::string m = LoadScenarioError(f);
   EXPECT_TRUE(Contains(m, "ConfigError: " + f + ":2:67: error: x")) << m;
-  EXPECT_TRUE(Contains(m, ": maps and lists are nested deeper than 64 levels; at most 64 nested maps and lists")) << m;
+  EXPECT_TRUE(
+      Contains(m, ": maps and lists are nested deeper than 64 levels; at most 64 nested maps and lists"))
+      << m;
 }
 
 // --- 5. FIFOs, directories and devices given as input files ---------------------------
@@ -269,26 +288,33 @@ TEST(Robustness, FifoAndDevicesAsInputFiles) {
   // as the URDF of a hull: at the hull's `geometry:` key
   const std::string urdf_fifo = d / "fifo.urdf";
   ASSERT_EQ(::mkfifo(urdf_fifo.c_str(), 0600), 0);
-  const std::string hull = HullCopy(d, [&](std::string& y) { Replace(y, "geometry: mariner.urdf", "geometry: fifo.urdf"); });
+  const std::string hull =
+      HullCopy(d, [&](std::string& y) { Replace(y, "geometry: mariner.urdf", "geometry: fifo.urdf"); });
   WriteFile(f, Scenario1(hull));
   std::string m = LoadScenarioError(f);
   EXPECT_TRUE(Contains(m, hull + ":")) << m;
-  EXPECT_TRUE(Contains(m, ": error: geometry: '" + urdf_fifo + "' is a FIFO (named pipe), not a regular file; give a file"))
+  EXPECT_TRUE(Contains(
+      m, ": error: geometry: '" + urdf_fifo + "' is a FIFO (named pipe), not a regular file; give a file"))
       << m;
   // and LoadHullGeometry itself
-  EXPECT_EQ(Message(Isolated([&] { helmsman::LoadHullGeometry(urdf_fifo); })),
-            "ConfigError: " + urdf_fifo + ": error: is a FIFO (named pipe), not a regular file; give a URDF file");
+  EXPECT_EQ(
+      Message(Isolated([&] { helmsman::LoadHullGeometry(urdf_fifo); })),
+      "ConfigError: " + urdf_fifo + ": error: is a FIFO (named pipe), not a regular file; give a URDF file");
   // as a table of a plugin (SLOPES y_table): at its key
   const std::string table_fifo = d / "y.csv";
   ASSERT_EQ(::mkfifo(table_fifo.c_str(), 0600), 0);
-  WriteFile(f, Scenario1(MarinerHull(),
-                         "  - {name: B, hull: " + MarinerHull() + ", initial: {y_L: 0.2}, actuators: [{type: rudder_servo}]}\n"
-                         "interactions:\n  - {type: interaction_slopes, reference: A, other: B, y_table: y.csv}\n"));
+  WriteFile(
+      f, Scenario1(
+             MarinerHull(),
+             "  - {name: B, hull: " + MarinerHull() +
+                 ", initial: {y_L: 0.2}, actuators: [{type: rudder_servo}]}\n"
+                 "interactions:\n  - {type: interaction_slopes, reference: A, other: B, y_table: y.csv}\n"));
   m = LoadScenarioError(f);
   EXPECT_EQ(m, "ConfigError: " + f + ":9:65: error: interactions[0].y_table: '" + table_fifo +
                    "' is a FIFO (named pipe), not a regular file; give a file");
   // a directory, as before
-  EXPECT_EQ(LoadScenarioError(d.str()), "ConfigError: " + d.str() + ": error: is a directory; give a YAML file");
+  EXPECT_EQ(LoadScenarioError(d.str()),
+            "ConfigError: " + d.str() + ": error: is a directory; give a YAML file");
 }
 
 // --- 6. URDF: nesting depth and unquoted attributes, checked before TinyXML/urdfdom ------
@@ -315,8 +341,9 @@ TEST(Robustness, UnquotedUrdfAttribute) {
   Replace(u, "<link name=\"fore_sensor\"/>", "<link name=fore_sensor/>");
   WriteFile(urdf, u);
   EXPECT_EQ(Message(Isolated([&] { helmsman::LoadHullGeometry(urdf); })),
-            "ConfigError: " + urdf + ":47:14: error: link.name: the attribute value is not in quotes; write "
-                                     "name=\"...\" (XML attribute values are quoted)");
+            "ConfigError: " + urdf +
+                ":47:14: error: link.name: the attribute value is not in quotes; write "
+                "name=\"...\" (XML attribute values are quoted)");
 }
 
 // --- 7. absurd step counts ------------------------------------------------------------
@@ -327,44 +354,53 @@ TEST(Robustness, AbsurdStepCount) {
   std::string y = Scenario1();
   Replace(y, "t_end_T: 1.0", "t_end_T: 4e10");
   WriteFile(f, y);
-  EXPECT_EQ(LoadScenarioError(f), "ConfigError: " + f +
-                                      ":2:46: error: time.t_end_T: the run would take 1e+12 steps (t_end_T = 4e10 / "
-                                      "dt_T = 0.04); at most 100000000 steps are allowed: use a larger step or a "
-                                      "shorter run, or raise time.max_steps");
+  EXPECT_EQ(LoadScenarioError(f),
+            "ConfigError: " + f +
+                ":2:46: error: time.t_end_T: the run would take 1e+12 steps (t_end_T = 4e10 / "
+                "dt_T = 0.04); at most 100000000 steps are allowed: use a larger step or a "
+                "shorter run, or raise time.max_steps");
   Replace(y, "t_end_T: 4e10", "t_end_T: 1.0");
   Replace(y, "dt_T: 0.04", "dt_T: 1e-12");
   WriteFile(f, y);
-  EXPECT_TRUE(Contains(LoadScenarioError(f), "time.t_end_T: the run would take 1e+12 steps (t_end_T = 1.0 / dt_T = 1e-12)"));
+  EXPECT_TRUE(Contains(LoadScenarioError(f),
+                       "time.t_end_T: the run would take 1e+12 steps (t_end_T = 1.0 / dt_T = 1e-12)"));
   // in seconds, from --set
   const std::string turn = SourcePath("configs/uhrin1976/reference_turn.yaml");
   const std::string m = LoadScenarioError(turn, {"time.t_end_T=1e7", "time.dt_T=0.01"});
-  EXPECT_EQ(m, "ConfigError: " + turn + ": --set time.t_end_T: error: time.t_end_T: the run would take 1e+09 steps "
-                                        "(t_end_T = 1e7 / dt_T = 0.01); at most 100000000 steps are allowed: use a "
-                                        "larger step or a shorter run, or raise time.max_steps");
+  EXPECT_EQ(m, "ConfigError: " + turn +
+                   ": --set time.t_end_T: error: time.t_end_T: the run would take 1e+09 steps "
+                   "(t_end_T = 1e7 / dt_T = 0.01); at most 100000000 steps are allowed: use a "
+                   "larger step or a shorter run, or raise time.max_steps");
   // time.max_steps: the explicit option for more
-  EXPECT_EQ(LoadScenarioError(turn, {"time.t_end_T=1e7", "time.dt_T=0.01", "time.max_steps=2e9"}), "no error");
+  EXPECT_EQ(LoadScenarioError(turn, {"time.t_end_T=1e7", "time.dt_T=0.01", "time.max_steps=2e9"}),
+            "no error");
 }
 
 // --- 8. numbers and names too large ---------------------------------------------------
 
 TEST(Robustness, HugeTunableIndex) {
   auto run = RunScenario(SourcePath("configs/uhrin1976/reference_turn.yaml"), {"time.t_end_T=0.1"});
-  const std::string m = Message(Isolated([&] { run->data->SetTunable("guidance[99999999999999999999].RSENS", 1); }));
+  const std::string m =
+      Message(Isolated([&] { run->data->SetTunable("guidance[99999999999999999999].RSENS", 1); }));
   EXPECT_TRUE(Contains(m, "ConfigError: ")) << m;
-  EXPECT_TRUE(Contains(m, ": error: tunable 'guidance[99999999999999999999].RSENS': no guidance law "
-                          "'99999999999999999999' (the scenario has 0)")) << m;
+  EXPECT_TRUE(Contains(m,
+                       ": error: tunable 'guidance[99999999999999999999].RSENS': no guidance law "
+                       "'99999999999999999999' (the scenario has 0)"))
+      << m;
 }
 
 TEST(Robustness, HugeSetIndex) {
   const std::string turn = SourcePath("configs/uhrin1976/reference_turn.yaml");
   EXPECT_EQ(LoadScenarioError(turn, {"vessels[18446744073709551616].name=B"}),
-            "ConfigError: " + turn + ": error: --set vessels[18446744073709551616].name=B: index "
-                                     "[18446744073709551616] is out of range; write --set key.path=value, e.g. --set "
-                                     "time.t_end_T=10");
+            "ConfigError: " + turn +
+                ": error: --set vessels[18446744073709551616].name=B: index "
+                "[18446744073709551616] is out of range; write --set key.path=value, e.g. --set "
+                "time.t_end_T=10");
   // a key path of more parts than the nesting limit
   std::string deep = "description";
   for (int i = 0; i < 70; ++i) deep += ".x";
-  EXPECT_TRUE(Contains(LoadScenarioError(turn, {deep + "=1"}), ": the key path has 71 parts; at most 64 are allowed"));
+  EXPECT_TRUE(Contains(LoadScenarioError(turn, {deep + "=1"}),
+                       ": the key path has 71 parts; at most 64 are allowed"));
 }
 
 TEST(Robustness, LongScenarioName) {
@@ -373,10 +409,11 @@ TEST(Robustness, LongScenarioName) {
   std::string y = Scenario1();
   Replace(y, "scenario: robust", "scenario: " + std::string(300, 'n'));
   WriteFile(f, y);
-  EXPECT_EQ(LoadScenarioError(f), "ConfigError: " + f +
-                                      ":1:11: error: scenario: the scenario name has 300 bytes, longer than the "
-                                      "file-name limit; the name is the default output directory out/<name>: at most "
-                                      "255 bytes");
+  EXPECT_EQ(LoadScenarioError(f),
+            "ConfigError: " + f +
+                ":1:11: error: scenario: the scenario name has 300 bytes, longer than the "
+                "file-name limit; the name is the default output directory out/<name>: at most "
+                "255 bytes");
 }
 
 TEST(Robustness, LongPathsInFiles) {
@@ -386,21 +423,30 @@ TEST(Robustness, LongPathsInFiles) {
   const std::string limits = "at most 255 bytes per file or directory name and 4095 in all";
   // the hull of a vessel
   WriteFile(f, Scenario1(longname + ".yaml"));
-  EXPECT_EQ(LoadScenarioError(f), "ConfigError: " + f + ":5:11: error: vessels[0].hull: the path has a name of 305 "
-                                                        "bytes, longer than the file-name limit; " + limits);
+  EXPECT_EQ(LoadScenarioError(f), "ConfigError: " + f +
+                                      ":5:11: error: vessels[0].hull: the path has a name of 305 "
+                                      "bytes, longer than the file-name limit; " +
+                                      limits);
   // the URDF of a hull
-  const std::string hull = HullCopy(d, [&](std::string& y) { Replace(y, "geometry: mariner.urdf", "geometry: " + longname); });
+  const std::string hull =
+      HullCopy(d, [&](std::string& y) { Replace(y, "geometry: mariner.urdf", "geometry: " + longname); });
   WriteFile(f, Scenario1(hull));
   std::string m = LoadScenarioError(f);
   EXPECT_TRUE(Contains(m, hull + ":")) << m;
-  EXPECT_TRUE(Contains(m, ": error: geometry: the path has a name of 300 bytes, longer than the file-name limit; " + limits))
+  EXPECT_TRUE(Contains(
+      m, ": error: geometry: the path has a name of 300 bytes, longer than the file-name limit; " + limits))
       << m;
   // a plugin's table
-  WriteFile(f, Scenario1(MarinerHull(),
-                         "  - {name: B, hull: " + MarinerHull() + ", initial: {y_L: 0.2}, actuators: [{type: rudder_servo}]}\n"
-                         "interactions:\n  - {type: interaction_slopes, reference: A, other: B, y_table: " + longname + "}\n"));
-  EXPECT_EQ(LoadScenarioError(f), "ConfigError: " + f + ":9:65: error: interactions[0].y_table: the path has a name of "
-                                                        "300 bytes, longer than the file-name limit; " + limits);
+  WriteFile(f,
+            Scenario1(MarinerHull(),
+                      "  - {name: B, hull: " + MarinerHull() +
+                          ", initial: {y_L: 0.2}, actuators: [{type: rudder_servo}]}\n"
+                          "interactions:\n  - {type: interaction_slopes, reference: A, other: B, y_table: " +
+                          longname + "}\n"));
+  EXPECT_EQ(LoadScenarioError(f), "ConfigError: " + f +
+                                      ":9:65: error: interactions[0].y_table: the path has a name of "
+                                      "300 bytes, longer than the file-name limit; " +
+                                      limits);
   // a whole path over the limit (many short names)
   std::string deep_path;
   for (int i = 0; i < 1000; ++i) deep_path += "abcd/";
@@ -410,8 +456,10 @@ TEST(Robustness, LongPathsInFiles) {
   EXPECT_TRUE(Contains(m, " bytes long, longer than the path limit; " + limits)) << m;
   // the file itself
   EXPECT_EQ(LoadScenarioError(d / longname),
-            "ConfigError: " + (d / longname) + ": error: the path has a name of 300 bytes, longer than the file-name "
-                                               "limit; " + limits);
+            "ConfigError: " + (d / longname) +
+                ": error: the path has a name of 300 bytes, longer than the file-name "
+                "limit; " +
+                limits);
 }
 
 // --- 9. accepted silently before: now errors ------------------------------------------
@@ -420,9 +468,10 @@ TEST(Robustness, TwoYamlDocuments) {
   TempDir d;
   const std::string f = d / "two.yaml";
   WriteFile(f, Scenario1() + "---\nscenario: second\n");
-  EXPECT_EQ(LoadScenarioError(f), "ConfigError: " + f + ":7:1: error: (top level): a second YAML document starts here; a "
-                                                        "file holds one document: remove this '---' line and what "
-                                                        "follows, or split the file");
+  EXPECT_EQ(LoadScenarioError(f), "ConfigError: " + f +
+                                      ":7:1: error: (top level): a second YAML document starts here; a "
+                                      "file holds one document: remove this '---' line and what "
+                                      "follows, or split the file");
   // one document with an explicit start and end marker is fine
   WriteFile(f, "---\n" + Scenario1() + "...\n");
   EXPECT_EQ(LoadScenarioError(f), "no error");
@@ -450,19 +499,23 @@ TEST(Robustness, InvalidUtf8) {
 TEST(Robustness, GuidanceSensorChannelNobodyProvides) {
   const std::string ras = SourcePath("configs/uhrin1976/program06_swtch.yaml");
   std::string m = LoadScenarioError(ras, {"guidance[0].sensor=radar"});
-  EXPECT_TRUE(Contains(m, "ConfigError: " + ras + ": --set guidance[0].sensor: error: guidance[0].sensor: vessel 'B' has "
-                                                  "no sensor channel 'radar.R1'; give the vessel a range_bearing sensor "
-                                                  "with id 'radar' or set 'sensor:' to its id (channels: range_bearing.R1,"))
+  EXPECT_TRUE(Contains(m, "ConfigError: " + ras +
+                              ": --set guidance[0].sensor: error: guidance[0].sensor: vessel 'B' has "
+                              "no sensor channel 'radar.R1'; give the vessel a range_bearing sensor "
+                              "with id 'radar' or set 'sensor:' to its id (channels: range_bearing.R1,"))
       << m;
   // formation_station (its plugin is not among the ones this executable depends on: it is
   // checked when the build has made it)
   if (Host().registry().Has("GuidanceLaw", "formation_station")) {
     const std::string column = SourcePath("configs/formation/column.yaml");
     m = LoadScenarioError(column, {"guidance[0].sensor=radar"});
-    EXPECT_TRUE(Contains(m, "ConfigError: " + column + ": --set guidance[0].sensor: error: guidance[0].sensor: vessel "))
+    EXPECT_TRUE(Contains(
+        m, "ConfigError: " + column + ": --set guidance[0].sensor: error: guidance[0].sensor: vessel "))
         << m;
-    EXPECT_TRUE(Contains(m, " has no sensor channel 'radar.R1'; give it a range_bearing sensor with id 'radar' "
-                            "targeting the guide ")) << m;
+    EXPECT_TRUE(Contains(m,
+                         " has no sensor channel 'radar.R1'; give it a range_bearing sensor with id 'radar' "
+                         "targeting the guide "))
+        << m;
   }
   // and a vessel without any sensor, with the law's default sensor id
   TempDir d;
@@ -475,8 +528,10 @@ TEST(Robustness, GuidanceSensorChannelNobodyProvides) {
     hull_fix.replace(at, std::string("../../hulls/").size(), SourcePath("hulls") + "/");
   WriteFile(f, hull_fix);
   m = LoadScenarioError(f);
-  EXPECT_TRUE(Contains(m, f + ":40:13: error: guidance[0].sensor: vessel 'B' has no sensor channel 'range_bearing.R1'; give the vessel "
-                          "a range_bearing sensor with id 'range_bearing' or set 'sensor:' to its id (channels: none)"))
+  EXPECT_TRUE(Contains(
+      m, f + ":40:13: error: guidance[0].sensor: vessel 'B' has no sensor channel 'range_bearing.R1'; give "
+             "the vessel "
+             "a range_bearing sensor with id 'range_bearing' or set 'sensor:' to its id (channels: none)"))
       << m;
 }
 
@@ -497,15 +552,19 @@ TEST(Robustness, TruncatedPluginLibrary) {
   }));
   EXPECT_TRUE(Contains(m, "PluginError: " + cut + ": cannot load library: its ")) << m;
   EXPECT_TRUE(Contains(m, "past the end of the file (" + std::to_string(text.size() / 2) +
-                              " bytes): the file is truncated" + kRebuild)) << m;
+                              " bytes): the file is truncated" + kRebuild))
+      << m;
   // shorter than an ELF header, and not ELF at all
   WriteFile(cut, text.substr(0, 10));
   m = Message(Isolated([&] { PluginHost().LoadLibrary(cut); }));
-  EXPECT_EQ(m, "PluginError: " + cut + ": cannot load library: the file has 10 bytes, fewer than an ELF header (64): it "
-                                       "is truncated or not a library" + kRebuild);
+  EXPECT_EQ(m, "PluginError: " + cut +
+                   ": cannot load library: the file has 10 bytes, fewer than an ELF header (64): it "
+                   "is truncated or not a library" +
+                   kRebuild);
   WriteFile(cut, std::string(200, 'x'));
   m = Message(Isolated([&] { PluginHost().LoadLibrary(cut); }));
-  EXPECT_EQ(m, "PluginError: " + cut + ": cannot load library: not an ELF file (no ELF magic number)" + kRebuild);
+  EXPECT_EQ(
+      m, "PluginError: " + cut + ": cannot load library: not an ELF file (no ELF magic number)" + kRebuild);
   // a whole copy still loads
   WriteFile(cut, text);
   EXPECT_EQ(Message(Isolated([&] { PluginHost().LoadLibrary(cut); })), "no error");
@@ -525,11 +584,14 @@ TEST(Robustness, NonRegularFilesInPluginDirectory) {
     for (const auto& line : w) all += line + "\n";
     throw ConfigError(all);  // hand the warnings to the parent
   }));
-  EXPECT_EQ(m, "ConfigError: " + (d / "libhelmsman_plugin_dir.so") + ": skipped: it is a directory, not a regular file\n" +
-                   fifo + ": skipped: it is a FIFO (named pipe), not a regular file\n") << m;
+  EXPECT_EQ(m, "ConfigError: " + (d / "libhelmsman_plugin_dir.so") +
+                   ": skipped: it is a directory, not a regular file\n" + fifo +
+                   ": skipped: it is a FIFO (named pipe), not a regular file\n")
+      << m;
   // named directly (e.g. under a scenario's plugins:), it is an error
   EXPECT_EQ(Message(Isolated([&] { PluginHost().LoadLibrary(fifo); })),
-            "PluginError: " + fifo + ": cannot load library: it is a FIFO (named pipe), not a regular file" + kRebuild);
+            "PluginError: " + fifo + ": cannot load library: it is a FIFO (named pipe), not a regular file" +
+                kRebuild);
 }
 
 }  // namespace

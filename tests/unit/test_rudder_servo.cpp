@@ -14,11 +14,11 @@ using namespace helmsman_test;
 
 namespace {
 
-constexpr double kLUC = 20.84765;                  // s per T (mariner.yaml time_scale_s)
-constexpr double kKgCode = 2.0 / 7.0 * kLUC;       // 5.956471 per T (code form, seed 6240-6246)
+constexpr double kLUC = 20.84765;                               // s per T (mariner.yaml time_scale_s)
+constexpr double kKgCode = 2.0 / 7.0 * kLUC;                    // 5.956471 per T (code form, seed 6240-6246)
 constexpr double kKgText = 2.0 / 7.0 * 527.8 / (15.0 * 1.689);  // 5.95224 per T (text, seed 391)
-constexpr double kMaxRateDegPerT = 2.0 * kLUC;     // 41.6953 deg/T = 2 deg/s (V47, DELRM seed 6118)
-constexpr double kEmax = 7.0;                      // pump stroke limit, deg (seed 371)
+constexpr double kMaxRateDegPerT = 2.0 * kLUC;  // 41.6953 deg/T = 2 deg/s (V47, DELRM seed 6118)
+constexpr double kEmax = 7.0;                   // pump stroke limit, deg (seed 371)
 // The stops come from the URDF's rudder_joint limits, +-0.5235987756 rad (10 digits), which
 // is 30.0000000004 deg: comparisons with 30 deg allow 1e-9 deg.
 constexpr double kStopsTol = 1e-9;
@@ -98,14 +98,14 @@ TEST_P(TableII4, MatchesAnalyticResponseAndHonoursLimits) {
       if (std::fabs(k.c - delta[i]) > kEmax) last = i;
     const double t_switch = T[last] + (std::fabs(k.c - delta[last]) - kEmax) / kMaxRateDegPerT;
     const double expected_s = (std::fabs(k.c - k.d0) - kEmax) / 2.0;  // seconds at 2 deg/s
-    EXPECT_NEAR(t_switch * kLUC, expected_s, 1e-9);  // round-off only
+    EXPECT_NEAR(t_switch * kLUC, expected_s, 1e-9);                   // round-off only
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Rudder, TableII4,
                          ::testing::Values(Case{-30, 30}, Case{-25, 25}, Case{-20, 20}, Case{-15, 15},
-                                           Case{-10, 10}, Case{-5, 5}, Case{0, 30}, Case{0, 25},
-                                           Case{0, 20}, Case{0, 15}, Case{0, 10}, Case{0, 5},
+                                           Case{-10, 10}, Case{-5, 5}, Case{0, 30}, Case{0, 25}, Case{0, 20},
+                                           Case{0, 15}, Case{0, 10}, Case{0, 5},
                                            // and the mirror image, right rudder
                                            Case{30, -30}, Case{0, -30}),
                          Name);
@@ -144,8 +144,8 @@ TEST(RudderServo, CommandsBeyondStopsAreLimited) {
 
 // Parameters override the URDF limits: stops 20 deg, max rate 3 deg/s.
 TEST(RudderServo, ParametersOverrideUrdfLimits) {
-  auto run = RunServo(0, 30, {"vessels[0].actuators[0].stops_deg=20",
-                               "vessels[0].actuators[0].max_rate_deg_s=3.0"});
+  auto run =
+      RunServo(0, 30, {"vessels[0].actuators[0].stops_deg=20", "vessels[0].actuators[0].max_rate_deg_s=3.0"});
   const auto T = run->Col("T");
   const auto delta = run->Col("A.rudder_servo.delta_deg");
   double max_rate = 0;
@@ -175,9 +175,11 @@ TEST(RudderServo, GainForms) {
   EXPECT_NEAR(text, kKgText, 1e-10 * kKgText);
   // The two differ by 0.07 % (README §4); the test would not tell them apart otherwise.
   EXPECT_NEAR(code / text - 1, 7.1e-4, 0.05e-4);
-  std::string m = MessageOf<helmsman::ConfigError>(
-      [] { RunServo(-30, 30, {"vessels[0].actuators[0].gain_form=dsl"}); });
-  EXPECT_TRUE(Contains(m, "vessels[0].actuators[0].gain_form: 'dsl' is not a valid choice; allowed: code, text")) << m;
+  std::string m =
+      MessageOf<helmsman::ConfigError>([] { RunServo(-30, 30, {"vessels[0].actuators[0].gain_form=dsl"}); });
+  EXPECT_TRUE(
+      Contains(m, "vessels[0].actuators[0].gain_form: 'dsl' is not a valid choice; allowed: code, text"))
+      << m;
 }
 
 }  // namespace

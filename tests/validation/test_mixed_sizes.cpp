@@ -25,5 +25,5 @@ TEST(MixedSizes, SameSpeedShipsKeepTheirSeparationAndRatesScale) {
   const std::size_t n = T.size() - 1;
   const double dpsi = (psi[n] - psi[n - 1]) * M_PI / 180.0 / (T[n] - T[n - 1]);
   EXPECT_NEAR(dpsi, 0.5 * 0.5 * (r[n] + r[n - 1]), 1e-4 * std::fabs(dpsi));  // trapezoid of r, RK4 step
-  EXPECT_LT(r[n], 0.0);  // positive rudder turns to port
+  EXPECT_LT(r[n], 0.0);                                                      // positive rudder turns to port
 }

@@ -49,7 +49,7 @@ TEST(ValidationV10, ReferenceTurnTotalYawChange) {
   // 2.437 * 5 deg * tau = 2 deg, i.e. ~1e-5 deg (measured: 2.4e-7 deg).
   EXPECT_NEAR(psi.back(), expected, 1e-4);
   EXPECT_GT(std::fabs(std::fabs(psi.back()) - 15.0), 2.5);  // thesis text: 15 deg (see above)
-  EXPECT_NEAR(r.back(), 0.0, 1e-8);                          // settled
+  EXPECT_NEAR(r.back(), 0.0, 1e-8);                         // settled
   // Nothing happens before the pulse: the ship steams straight north at u = 1.
   for (std::size_t i = 0; i < T.size() && T[i] <= 35.0 - 1e-9; ++i) {
     EXPECT_EQ(psi[i], 0.0) << "T = " << T[i];
@@ -94,7 +94,7 @@ TEST(ValidationV47, RudderLimitsOnTheReferenceTurn) {
     if (i > 0) {
       const double rate = std::fabs(delta[i] - delta[i - 1]) / (T[i] - T[i - 1]);
       EXPECT_LE(rate, 2.0 * kLUC * (1 + 1e-9)) << "T = " << T[i];  // round-off only
-      EXPECT_LE(rate / kLUC, 2.0 * (1 + 1e-9));                     // deg/s
+      EXPECT_LE(rate / kLUC, 2.0 * (1 + 1e-9));                    // deg/s
     }
   }
   // The 5 deg step is below the 7 deg error limit: the servo is a pure first-order lag.
@@ -110,8 +110,8 @@ TEST(ValidationV47, RudderLimitsOnTheReferenceTurn) {
   const double d35 = h / 6 * K * 5.0;
   std::size_t i35 = 0;
   while (T[i35] < 35.0 - 1e-9) ++i35;
-  EXPECT_NEAR(delta[i35], d35, 1e-12);      // a single stage: exact to round-off
-  EXPECT_EQ(delta[i35 - 1], 0.0);           // nothing before
+  EXPECT_NEAR(delta[i35], d35, 1e-12);  // a single stage: exact to round-off
+  EXPECT_EQ(delta[i35 - 1], 0.0);       // nothing before
   EXPECT_NEAR(dmax, 5.0 - (5.0 - d35) * std::exp(-K * 0.96), 2e-5);
   EXPECT_NEAR(dmax, delta[i35 + 24], 1e-15);  // at T = 35.96
 }

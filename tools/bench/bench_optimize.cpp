@@ -48,6 +48,9 @@ void BM_FeaEvaluation(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_FeaEvaluation)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FeaOptimisation)->Arg(1)->Arg(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())))
-    ->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_FeaOptimisation)
+    ->Arg(1)
+    ->Arg(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())))
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 BENCHMARK_MAIN();

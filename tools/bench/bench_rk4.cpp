@@ -159,7 +159,8 @@ constexpr double kStartT = 2.0, kRudderDeg = 35.0;
 constexpr double S = 1e-5;
 constexpr double m = S * 798, xG = -0.023, Iz = S * 39.2;
 constexpr double Xudot = S * -42, Yvdot = S * -748, Yrdot = S * -9.354, Nvdot = S * 4.646, Nrdot = S * -43.8;
-constexpr double M11 = m - Xudot, M22 = m - Yvdot, M23 = m * xG - Yrdot, M32 = m * xG - Nvdot, M33 = Iz - Nrdot;
+constexpr double M11 = m - Xudot, M22 = m - Yvdot, M23 = m * xG - Yrdot, M32 = m * xG - Nvdot,
+                 M33 = Iz - Nrdot;
 constexpr double Xu = S * -184, Xuu = S * -110, Xuuu = S * -215, Xvv = S * -899, Xrr = S * 18, Xdd = S * -95,
                  Xudd = S * -190, Xrv = S * 798, Xvd = S * 93, Xuvd = S * 93;
 constexpr double Yv = S * -1160, Yr = S * -499, Yvvv = S * -8078, Yvvr = S * 15356, Yvu = S * -1160,
@@ -181,14 +182,14 @@ struct Derivs {
     double U = std::sqrt(u * u + v * v);
     if (!(U > 1e-9)) U = 1e-9;
     const double up = (u - 1.0) / U, vp = v / U, rp = r / U;
-    const double X = Xu * up + Xuu * up * up + Xuuu * up * up * up + Xvv * vp * vp + Xrr * rp * rp + Xdd * d * d +
-                     Xudd * up * d * d + Xrv * vp * rp + Xvd * vp * d + Xuvd * up * vp * d;
-    const double Y = Yv * vp + Yr * rp + Yvvv * vp * vp * vp + Yvvr * vp * vp * rp + Yvu * up * vp + Yru * up * rp +
-                     Yd * d + Yddd * d * d * d + Yud * up * d + Yuud * up * up * d + Yvdd * vp * d * d +
-                     Yvvd * vp * vp * d + Y0 + Y0u * up + Y0uu * up * up;
-    const double N = Nv * vp + Nr * rp + Nvvv * vp * vp * vp + Nvvr * vp * vp * rp + Nvu * up * vp + Nru * up * rp +
-                     Nd * d + Nddd * d * d * d + Nud * up * d + Nuud * up * up * d + Nvdd * vp * d * d +
-                     Nvvd * vp * vp * d + N0 + N0u * up + N0uu * up * up;
+    const double X = Xu * up + Xuu * up * up + Xuuu * up * up * up + Xvv * vp * vp + Xrr * rp * rp +
+                     Xdd * d * d + Xudd * up * d * d + Xrv * vp * rp + Xvd * vp * d + Xuvd * up * vp * d;
+    const double Y = Yv * vp + Yr * rp + Yvvv * vp * vp * vp + Yvvr * vp * vp * rp + Yvu * up * vp +
+                     Yru * up * rp + Yd * d + Yddd * d * d * d + Yud * up * d + Yuud * up * up * d +
+                     Yvdd * vp * d * d + Yvvd * vp * vp * d + Y0 + Y0u * up + Y0uu * up * up;
+    const double N = Nv * vp + Nr * rp + Nvvv * vp * vp * vp + Nvvr * vp * vp * rp + Nvu * up * vp +
+                     Nru * up * rp + Nd * d + Nddd * d * d * d + Nud * up * d + Nuud * up * up * d +
+                     Nvdd * vp * d * d + Nvvd * vp * vp * d + N0 + N0u * up + N0uu * up * up;
     const double U2 = U * U;
     const double fX = U2 * X, fY = U2 * Y, fN = U2 * N;
     const double det = M22 * M33 - M23 * M32;
@@ -305,8 +306,8 @@ struct Derivs {
     // SLOPES: the force and moment on B.
     double ADX = 0, ADY = 0;
     helmsman::slopes::Trans(psia, dxab, dyab, ADX, ADY);
-    const helmsman::slopes::Forces f = helmsman::slopes::Evaluate(*table, helmsman::slopes::Interp::kLegacy, ADX, ADY,
-                                                                  helmsman::slopes::FixArithmetic::kIbm360);
+    const helmsman::slopes::Forces f = helmsman::slopes::Evaluate(
+        *table, helmsman::slopes::Interp::kLegacy, ADX, ADY, helmsman::slopes::FixArithmetic::kIbm360);
     Hull(x.data(), 1.0, x[6] * linear::kDegToRad, 0.0, 0.0, dx.data());
     Hull(x.data() + 7, ub, x[13] * linear::kDegToRad, f.YY2, f.YN2, dx.data() + 7);
     dx[6] = linear::KGT * Sat(linear::kErrMax, Sat(linear::kStops, 0.0) - x[6]);
@@ -359,7 +360,8 @@ struct Loaded {
     slopes = helmsman::slopes::LoadTables(dir + "/slopes_Y_force.csv", dir + "/slopes_N_moment.csv",
                                           helmsman::slopes::Grid::kCoded);
     const helmsman::ConfigNode hull = helmsman::ConfigNode::LoadFile(kNonlinearHull);
-    expansion = std::make_unique<helmsman::nonlinear3dof::Expansion>(helmsman::nonlinear3dof::Expansion::Read(hull));
+    expansion =
+        std::make_unique<helmsman::nonlinear3dof::Expansion>(helmsman::nonlinear3dof::Expansion::Read(hull));
   }
 };
 Loaded* g_loaded = nullptr;
@@ -472,24 +474,27 @@ bool Compare(const char* name, const helmsman::Scenario& sc, const char* scheme,
   bool ok = true;
   const auto& ic = sc.integrator();
   if (ic.scheme != scheme || ic.dt_T != dt) {
-    std::fprintf(stderr, "bench_rk4: %s: expected integrator %s, dt_T %g (got %s, %g)\n", sc.file().c_str(), scheme,
-                 dt, ic.scheme.c_str(), ic.dt_T);
+    std::fprintf(stderr, "bench_rk4: %s: expected integrator %s, dt_T %g (got %s, %g)\n", sc.file().c_str(),
+                 scheme, dt, ic.scheme.c_str(), ic.dt_T);
     ok = false;
   }
   if (sc.state_size() != N) {
-    std::fprintf(stderr, "bench_rk4: %s: expected %zu states, got %zu\n", sc.file().c_str(), N, sc.state_size());
+    std::fprintf(stderr, "bench_rk4: %s: expected %zu states, got %zu\n", sc.file().c_str(), N,
+                 sc.state_size());
     return false;
   }
   for (std::size_t i = 0; i < N; ++i) {
     if (sc.state_names()[i] != states[i]) {
-      std::fprintf(stderr, "bench_rk4: state %zu is '%s', expected '%s'\n", i, sc.state_names()[i].c_str(), states[i]);
+      std::fprintf(stderr, "bench_rk4: state %zu is '%s', expected '%s'\n", i, sc.state_names()[i].c_str(),
+                   states[i]);
       ok = false;
     }
   }
   auto data = sc.AllocateData();
   const helmsman::RunResult r = helmsman::Simulate(sc, *data, nullptr);
   if (r.steps != steps) {
-    std::fprintf(stderr, "bench_rk4: %s runs %ld steps, the hand-written loop %ld\n", sc.file().c_str(), r.steps, steps);
+    std::fprintf(stderr, "bench_rk4: %s runs %ld steps, the hand-written loop %ld\n", sc.file().c_str(),
+                 r.steps, steps);
     ok = false;
   }
   std::printf("%s: final state after %ld %s steps (T = %g)\n", name, steps, scheme, steps * dt);
@@ -512,17 +517,19 @@ bool Compare(const char* name, const helmsman::Scenario& sc, const char* scheme,
 }
 
 bool CheckAgreement(const Loaded& l) {
-  bool ok = Compare<linear::kN>("linear_servo", *l.linear, "rk4", linear::kSteps, linear::kDt,
-                                {"A.x_L", "A.y_L", "A.psi_rad", "A.u", "A.v", "A.r", "A.rudder_servo.delta_deg"},
-                                {{"hand-written", linear::Run()}});
-  ok = Compare<nonlinear::kN>("nonlinear_turn", *l.nonlinear, "rk4", nonlinear::kSteps, nonlinear::kDt,
-                              {"ship.x_L", "ship.y_L", "ship.psi_rad", "ship.u", "ship.v", "ship.r",
-                               "ship.rudder_servo.delta_deg"},
-                              {{"hand-written", nonlinear::Run()}, {"kernel loop", nonlinear::RunKernel(*l.expansion)}}) &&
+  bool ok =
+      Compare<linear::kN>("linear_servo", *l.linear, "rk4", linear::kSteps, linear::kDt,
+                          {"A.x_L", "A.y_L", "A.psi_rad", "A.u", "A.v", "A.r", "A.rudder_servo.delta_deg"},
+                          {{"hand-written", linear::Run()}});
+  ok = Compare<nonlinear::kN>(
+           "nonlinear_turn", *l.nonlinear, "rk4", nonlinear::kSteps, nonlinear::kDt,
+           {"ship.x_L", "ship.y_L", "ship.psi_rad", "ship.u", "ship.v", "ship.r",
+            "ship.rudder_servo.delta_deg"},
+           {{"hand-written", nonlinear::Run()}, {"kernel loop", nonlinear::RunKernel(*l.expansion)}}) &&
        ok;
   ok = Compare<fea::kN>("fea_two_ships", *l.fea, "rk_gill", fea::kSteps, fea::kDt,
-                        {"A.x_L", "A.y_L", "A.psi_rad", "A.u", "A.v", "A.r", "A.rudder_servo.delta_deg", "B.x_L",
-                         "B.y_L", "B.psi_rad", "B.u", "B.v", "B.r", "B.rudder_servo.delta_deg"},
+                        {"A.x_L", "A.y_L", "A.psi_rad", "A.u", "A.v", "A.r", "A.rudder_servo.delta_deg",
+                         "B.x_L", "B.y_L", "B.psi_rad", "B.u", "B.v", "B.r", "B.rudder_servo.delta_deg"},
                         {{"hand-written", fea::Run(l.slopes)}}) &&
        ok;
   return ok;
@@ -541,12 +548,16 @@ int main(int argc, char** argv) {
   bool smoke = false, assert_targets = false;
   std::vector<char*> args{argv[0]};
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--smoke") == 0) smoke = true;
-    else if (std::strcmp(argv[i], "--assert-targets") == 0) assert_targets = true;
-    else args.push_back(argv[i]);
+    if (std::strcmp(argv[i], "--smoke") == 0)
+      smoke = true;
+    else if (std::strcmp(argv[i], "--assert-targets") == 0)
+      assert_targets = true;
+    else
+      args.push_back(argv[i]);
   }
   std::vector<std::string> defaults;
-  if (!smoke && !HasFlag(argc, argv, "--benchmark_repetitions")) defaults.push_back("--benchmark_repetitions=7");
+  if (!smoke && !HasFlag(argc, argv, "--benchmark_repetitions"))
+    defaults.push_back("--benchmark_repetitions=7");
   if (!smoke && !HasFlag(argc, argv, "--benchmark_enable_random_interleaving"))
     defaults.push_back("--benchmark_enable_random_interleaving=true");
   if (!smoke && !HasFlag(argc, argv, "--benchmark_min_time")) defaults.push_back("--benchmark_min_time=0.1");
@@ -581,7 +592,8 @@ int main(int argc, char** argv) {
     const double pb = reporter.Best(c.plugin), hb = reporter.Best(c.hand);
     const double pm = reporter.Median(c.plugin), hm = reporter.Median(c.hand);
     if (!(pb > 0 && hb > 0)) {
-      std::printf("%-22s (not run: use a --benchmark_filter that includes %s and %s)\n", c.name, c.plugin, c.hand);
+      std::printf("%-22s (not run: use a --benchmark_filter that includes %s and %s)\n", c.name, c.plugin,
+                  c.hand);
       continue;
     }
     // Time per step is 1/rate: plugin time / hand-written time = hand rate / plugin rate.
@@ -590,11 +602,13 @@ int main(int argc, char** argv) {
     missed = missed || !pass;
     std::printf("%-22s %14.4g %14.4g %10.2fx %10.2fx %6.2fx  %s\n", c.name, pb, hb, rb, rm, c.target,
                 smoke ? "" : (pass ? "PASS" : "MISS"));
-    std::printf("RESULT case=%s plugin_steps_per_s=%.6g hand_steps_per_s=%.6g ratio_best=%.4f ratio_median=%.4f "
-                "target=%.2f status=%s\n",
-                c.name, pb, hb, rb, rm, c.target, smoke ? "smoke" : (pass ? "PASS" : "MISS"));
+    std::printf(
+        "RESULT case=%s plugin_steps_per_s=%.6g hand_steps_per_s=%.6g ratio_best=%.4f ratio_median=%.4f "
+        "target=%.2f status=%s\n",
+        c.name, pb, hb, rb, rm, c.target, smoke ? "smoke" : (pass ? "PASS" : "MISS"));
   }
-  std::printf("ratio = plugin-path time / hand-written time per step (best: the fastest repetition of each, "
-              "med.: the medians)\n");
+  std::printf(
+      "ratio = plugin-path time / hand-written time per step (best: the fastest repetition of each, "
+      "med.: the medians)\n");
   return (assert_targets && !smoke && missed) ? 3 : 0;
 }

@@ -39,13 +39,15 @@ SwitchingPoints LoadSwitchingPoints(const std::string& path) {
       p.check_dS.push_back(ds);
       p.check_SW.push_back(sw);
     } else {
-      if (!seen.insert(ds).second) t.Fail(r.line, "dS", "duplicate fit abscissa", "fit points need distinct dS");
+      if (!seen.insert(ds).second)
+        t.Fail(r.line, "dS", "duplicate fit abscissa", "fit points need distinct dS");
       p.dS.push_back(ds);
       p.SW.push_back(sw);
     }
   }
   if (p.dS.size() < 2)
-    t.Fail(t.last_line, "", "only " + std::to_string(p.dS.size()) + " fit points", "need at least 2 fit rows");
+    t.Fail(t.last_line, "", "only " + std::to_string(p.dS.size()) + " fit points",
+           "need at least 2 fit rows");
   return p;
 }
 
@@ -70,7 +72,8 @@ SlopesTable LoadSlopesTable(const std::string& path) {
   }
   if (cols.empty()) t.Fail(t.header_line, "", "no DY columns", need);
   if (t.rows.size() != 23)
-    t.Fail(t.rows.size() > 23 ? t.rows[23].line : t.last_line, "I", std::to_string(t.rows.size()) + " data rows",
+    t.Fail(t.rows.size() > 23 ? t.rows[23].line : t.last_line, "I",
+           std::to_string(t.rows.size()) + " data rows",
            "the SLOPES grid has exactly 23 rows, I = 1..23 (DX = -550..+550 ft)");
   s.values.assign(cols.size(), std::vector<double>(23));
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -79,7 +82,8 @@ SlopesTable LoadSlopesTable(const std::string& path) {
       t.Fail(t.rows[r].line, "I", "row index " + t.rows[r].fields[ci],
              "rows must be I = 1..23 in order (expected " + std::to_string(r + 1) + ")");
     s.I.push_back(static_cast<int>(r + 1));
-    for (std::size_t j = 0; j < cols.size(); ++j) s.values[j][r] = t.Number(t.rows[r], cols[j], "a finite number (units of 1e-5)");
+    for (std::size_t j = 0; j < cols.size(); ++j)
+      s.values[j][r] = t.Number(t.rows[r], cols[j], "a finite number (units of 1e-5)");
   }
   return s;
 }
@@ -87,11 +91,13 @@ SlopesTable LoadSlopesTable(const std::string& path) {
 std::map<std::string, std::vector<double>> LoadFamicCoefficients(const std::string& path) {
   const CsvTable t = CsvTable::Read(path);
   const std::string need = "the header needs columns curve, power, coefficient";
-  const std::size_t cc = t.Column("curve", need), cp = t.Column("power", need), cv = t.Column("coefficient", need);
+  const std::size_t cc = t.Column("curve", need), cp = t.Column("power", need),
+                    cv = t.Column("coefficient", need);
   std::map<std::string, std::vector<double>> out;
   for (const CsvRow& r : t.rows) {
     const double p = t.Number(r, cp, "an integer power 0..18");
-    if (p < 0 || p > 18 || p != std::floor(p)) t.Fail(r.line, "power", "power " + r.fields[cp], "an integer power 0..18");
+    if (p < 0 || p > 18 || p != std::floor(p))
+      t.Fail(r.line, "power", "power " + r.fields[cp], "an integer power 0..18");
     auto& c = out[r.fields[cc]];
     const std::size_t k = static_cast<std::size_t>(p);
     if (c.size() <= k) c.resize(k + 1, 0.0);

@@ -42,8 +42,8 @@ PolyFit FitPolynomial(const std::vector<double>& x, const std::vector<double>& y
   if (order < 0) throw std::invalid_argument("polynomial order must be >= 0");
   if (x.size() != y.size()) throw std::invalid_argument("x and y differ in length");
   if (x.size() < static_cast<std::size_t>(order) + 1)
-    throw std::invalid_argument("order " + std::to_string(order) + " needs at least " + std::to_string(order + 1) +
-                                " points, got " + std::to_string(x.size()));
+    throw std::invalid_argument("order " + std::to_string(order) + " needs at least " +
+                                std::to_string(order + 1) + " points, got " + std::to_string(x.size()));
   double s = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i]) || !std::isfinite(y[i])) throw std::invalid_argument("non-finite data value");
@@ -76,7 +76,8 @@ PolyFit FitPolynomial(const std::vector<double>& x, const std::vector<double>& y
   }
   if (f.rank < order + 1) {
     f.ill_conditioned = true;
-    f.note = "rank-deficient Vandermonde (rank " + std::to_string(f.rank) + " < " + std::to_string(order + 1) + ")";
+    f.note = "rank-deficient Vandermonde (rank " + std::to_string(f.rank) + " < " +
+             std::to_string(order + 1) + ")";
   } else if (!(f.cond_scaled <= kIllConditioned)) {
     f.ill_conditioned = true;
     std::ostringstream os;

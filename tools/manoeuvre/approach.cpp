@@ -20,11 +20,13 @@ Approach FindSteadyApproach(const Scenario& s, std::size_t vi, const ApproachOpt
     for (std::size_t k = 0; k < a.states.specs.size(); ++k) own.push_back(a.states.offset + k);
   for (std::size_t k : own) x[k] = 0.0;
   for (const auto& a : v.actuators)
-    for (std::size_t k = 0; k < a.states.specs.size(); ++k) x[a.states.offset + k] = a.states.specs[k].initial;
+    for (std::size_t k = 0; k < a.states.specs.size(); ++k)
+      x[a.states.offset + k] = a.states.specs[k].initial;
   x[off + 3] = o.u;
 
   const std::size_t rudder = v.layout.CommandIndex(o.rudder_command);
-  const std::size_t command = v.approach_command.empty() ? std::string::npos : v.layout.CommandIndex(v.approach_command);
+  const std::size_t command =
+      v.approach_command.empty() ? std::string::npos : v.layout.CommandIndex(v.approach_command);
   const bool command_given = command != std::string::npos && std::isfinite(o.command_value);
   Commands& held = d->held[vi];
   if (command != std::string::npos) held[command] = command_given ? o.command_value : v.approach_guess;

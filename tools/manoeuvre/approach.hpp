@@ -13,8 +13,8 @@ namespace helmsman::manoeuvre {
 
 struct ApproachOptions {
   std::string rudder_command = "rudder_deg";
-  bool trim_rudder = true;         // false: the rudder command stays 0 (the zero-rudder start)
-  double u = 1.0;                  // approach speed, units of u1 (held when the command is free)
+  bool trim_rudder = true;  // false: the rudder command stays 0 (the zero-rudder start)
+  double u = 1.0;           // approach speed, units of u1 (held when the command is free)
   // The vessel's approach command (Vessel::approach_command, e.g. propeller_rps): free (found
   // so that the surge is steady at u) unless `command_value` is given; then u is found.
   double command_value = kNaNApproach();
@@ -22,14 +22,14 @@ struct ApproachOptions {
 };
 
 struct Approach {
-  double rudder_deg = 0;          // trim rudder command
-  std::string command;            // the approach command ("" if the vessel has none)
-  double command_value = 0;       // its value
-  double u = 1.0;                 // approach speed, u1
+  double rudder_deg = 0;     // trim rudder command
+  std::string command;       // the approach command ("" if the vessel has none)
+  double command_value = 0;  // its value
+  double u = 1.0;            // approach speed, u1
   // Every state of the vessel at the steady approach, by name without the vessel prefix
   // (v, r, hull extra states, actuator states), for the scenario's initial_states.
   std::vector<std::pair<std::string, double>> states;
-  double residual = 0;            // max |d state / dT| at the solution
+  double residual = 0;  // max |d state / dT| at the solution
   int iterations = 0;
 };
 

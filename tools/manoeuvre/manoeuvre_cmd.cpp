@@ -19,19 +19,23 @@ namespace fs = boost::filesystem;
 using namespace helmsman;
 
 namespace {
-void LoadManoeuvrePlugins(PluginHost& host, const std::vector<std::string>& extra) { host.LoadSearchPath(extra); }
+void LoadManoeuvrePlugins(PluginHost& host, const std::vector<std::string>& extra) {
+  host.LoadSearchPath(extra);
+}
 }  // namespace
 
-int CmdManoeuvre(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs, bool quiet) {
+int CmdManoeuvre(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs,
+                 bool quiet) {
   po::options_description od("manoeuvre");
   std::string type = "all", out, side = "both", approach = "trimmed";
   double command_value = std::numeric_limits<double>::quiet_NaN();
   double dt_T = 0.02, sample_T = std::numeric_limits<double>::quiet_NaN();
   bool no_plots = false;
   std::vector<std::string> files;
-  od.add_options()("type", po::value(&type))("out", po::value(&out))("dt_T", po::value(&dt_T))("sample_T", po::value(&sample_T))(
-      "side", po::value(&side))("no-plots", po::bool_switch(&no_plots))("hull", po::value(&files))(
-      "approach", po::value(&approach))("propeller-speed", po::value(&command_value));
+  od.add_options()("type", po::value(&type))("out", po::value(&out))("dt_T", po::value(&dt_T))(
+      "sample_T", po::value(&sample_T))("side", po::value(&side))("no-plots", po::bool_switch(&no_plots))(
+      "hull", po::value(&files))("approach", po::value(&approach))("propeller-speed",
+                                                                   po::value(&command_value));
   po::positional_options_description pos;
   pos.add("hull", -1);
   po::variables_map vm;
@@ -51,11 +55,14 @@ int CmdManoeuvre(const std::vector<std::string>& args, const std::vector<std::st
       throw po::error("--sample_T must be a whole number (>= 1) of --dt_T steps");
   }
   std::vector<std::string> types;
-  if (type == "all") types = manoeuvre::ManoeuvreTypes();
+  if (type == "all")
+    types = manoeuvre::ManoeuvreTypes();
   else {
     bool ok = false;
     for (const auto& t : manoeuvre::ManoeuvreTypes()) ok = ok || t == type;
-    if (!ok) throw po::error("--type: unknown '" + type + "'; known: turning_circle, zigzag_10_10, zigzag_20_20, pull_out, spiral, all");
+    if (!ok)
+      throw po::error("--type: unknown '" + type +
+                      "'; known: turning_circle, zigzag_10_10, zigzag_20_20, pull_out, spiral, all");
     types = {type};
   }
   PluginHost host;
@@ -63,7 +70,8 @@ int CmdManoeuvre(const std::vector<std::string>& args, const std::vector<std::st
   if (out.empty()) out = "out/manoeuvre/" + fs::path(files[0]).stem().string();
   const manoeuvre::HullInfo h = manoeuvre::ProbeHull(host, files[0], approach == "trimmed", command_value);
   if (vm.count("propeller-speed") && h.approach.command.empty())
-    throw po::error("--propeller-speed: hull " + files[0] + " has no approach command (equipment.approach_command)");
+    throw po::error("--propeller-speed: hull " + files[0] +
+                    " has no approach command (equipment.approach_command)");
   OutputDir outdir(out);  // removed again if no manoeuvre completes
   outdir.Create();
   std::vector<manoeuvre::ManoeuvreRun> runs;
@@ -88,12 +96,14 @@ int CmdManoeuvre(const std::vector<std::string>& args, const std::vector<std::st
   for (const auto& job : jobs) {
     const std::string& t = job.name;
     const std::string dir = (fs::path(out) / t).string();
-    runs.push_back(manoeuvre::RunManoeuvre(host, h, job.type, dt_T, dir, job.side, manoeuvre::kNaN, sample_T));
+    runs.push_back(
+        manoeuvre::RunManoeuvre(host, h, job.type, dt_T, dir, job.side, manoeuvre::kNaN, sample_T));
     for (const auto& c : runs.back().imo) failed += c.pass ? 0 : 1;
     if (!quiet) {
       std::cout << h.name << " " << t << ": " << runs.back().metrics_json.substr(0, 0);
       for (const auto& c : runs.back().imo)
-        std::cout << c.id << " " << c.value << " (limit " << c.limit << ") " << (c.pass ? "pass" : "FAIL") << "; ";
+        std::cout << c.id << " " << c.value << " (limit " << c.limit << ") " << (c.pass ? "pass" : "FAIL")
+                  << "; ";
       std::cout << "wrote " << dir << "/summary.json\n";
     }
     if (!no_plots && fs::exists(plot)) {
@@ -109,7 +119,7 @@ int CmdManoeuvre(const std::vector<std::string>& args, const std::vector<std::st
   WriteFileAtomic(outdir.File("report.md"), manoeuvre::ReportMarkdown(h, runs, dt_T, figures));
   outdir.Keep();
   if (!quiet)
-    std::cout << "manoeuvre: " << runs.size() << " run(s), " << failed << " IMO criterion/criteria failed; wrote " << out
-              << "/report.md\n";
+    std::cout << "manoeuvre: " << runs.size() << " run(s), " << failed
+              << " IMO criterion/criteria failed; wrote " << out << "/report.md\n";
   return 0;
 }

@@ -1,6 +1,8 @@
-// helmsman manoeuvre HULL.yaml [--type T|all] [--out DIR] [--dt_T X] [--sample_T X] [--side starboard|port] [--no-plots]
+// helmsman manoeuvre HULL.yaml [--type T|all] [--out DIR] [--dt_T X] [--sample_T X] [--side starboard|port]
+// [--no-plots]
 #pragma once
 #include <string>
 #include <vector>
 
-int CmdManoeuvre(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs, bool quiet);
+int CmdManoeuvre(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs,
+                 bool quiet);

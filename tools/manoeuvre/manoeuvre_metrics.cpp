@@ -117,7 +117,8 @@ Track TrackFromCsv(const std::string& path, const std::string& vessel) {
     std::vector<double> row;
     std::stringstream ss(line);
     std::string c;
-    while (std::getline(ss, c, ',')) row.push_back(c == "nan" || c.empty() ? kNaN : std::strtod(c.c_str(), nullptr));
+    while (std::getline(ss, c, ','))
+      row.push_back(c == "nan" || c.empty() ? kNaN : std::strtod(c.c_str(), nullptr));
     row.resize(cols.size(), kNaN);
     rows.push_back(std::move(row));
   }
@@ -144,7 +145,9 @@ TurningMetrics Turning(const Track& t, double execute_T) {
   for (std::size_t i = 0; i < t.size(); ++i) chi[i] = m.side * (t.psi_deg[i] - t.psi_deg[i0]);
   m.max_heading_change_deg = *std::max_element(chi.begin() + static_cast<long>(i0), chi.end());
   auto along = [&](double x, double y) { return (x - x0) * std::cos(psi0) + (y - y0) * std::sin(psi0); };
-  auto across = [&](double x, double y) { return m.side * (-(x - x0) * std::sin(psi0) + (y - y0) * std::cos(psi0)); };
+  auto across = [&](double x, double y) {
+    return m.side * (-(x - x0) * std::sin(psi0) + (y - y0) * std::cos(psi0));
+  };
   std::size_t i;
   double f;
   if (FirstCrossing(chi, 90.0, i0 + 1, i, f)) {
@@ -187,7 +190,8 @@ TurningMetrics Turning(const Track& t, double execute_T) {
     }
     // Solve the 3x3 normal equations (Cramer).
     auto det3 = [](double A[3][3]) {
-      return A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) - A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+      return A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+             A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
              A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
     };
     const double D = det3(S);
@@ -317,7 +321,8 @@ PullOutMetrics PullOut(const Track& t, double window_T) {
   if (t.size() < 3) return m;
   bool on = false;
   for (std::size_t k = 0; k < t.size(); ++k) {
-    if (std::fabs(t.cmd_rudder_deg[k]) > 1e-9) on = true;
+    if (std::fabs(t.cmd_rudder_deg[k]) > 1e-9)
+      on = true;
     else if (on) {
       m.release_T = t.T[k];
       m.r_release = t.r[k];
@@ -365,8 +370,10 @@ SpiralMetrics Spiral(const Track& t, double average_fraction) {
     const double d = t.cmd_rudder_deg[k];
     if (!m.points.empty()) {
       const double ch = d - m.points.back().rudder_deg;
-      if (trend == 0) trend = ch > 0 ? 1 : -1;
-      else if (leg == 0 && ch * trend < 0) leg = 1;
+      if (trend == 0)
+        trend = ch > 0 ? 1 : -1;
+      else if (leg == 0 && ch * trend < 0)
+        leg = 1;
     }
     if (n > 0 && e > k) m.points.push_back({d, sr / n, sp / n, sr / n * kR2D / t.time_scale_s, leg});
     k = e + 1;
@@ -376,7 +383,8 @@ SpiralMetrics Spiral(const Track& t, double average_fraction) {
     for (const auto& p : m.points) {
       if (p.leg != lg) continue;
       if (prev && ((prev->r_prime < 0) != (p.r_prime < 0) || p.r_prime == 0))
-        return prev->rudder_deg + (0 - prev->r_prime) / (p.r_prime - prev->r_prime) * (p.rudder_deg - prev->rudder_deg);
+        return prev->rudder_deg +
+               (0 - prev->r_prime) / (p.r_prime - prev->r_prime) * (p.rudder_deg - prev->rudder_deg);
       prev = &p;
     }
     return kNaN;
@@ -401,7 +409,8 @@ double FirstOvershootLimit10(double lv) { return lv < 10 ? 10.0 : lv >= 30 ? 20.
 double SecondOvershootLimit10(double lv) { return lv < 10 ? 25.0 : lv >= 30 ? 40.0 : 17.5 + 0.75 * lv; }
 
 namespace {
-ImoCheck Check(const std::string& id, const std::string& what, const std::string& unit, double limit, double value) {
+ImoCheck Check(const std::string& id, const std::string& what, const std::string& unit, double limit,
+               double value) {
   ImoCheck c{id, what, unit, limit, value, false};
   c.pass = std::isfinite(value) && value <= limit;
   return c;
@@ -420,10 +429,12 @@ std::vector<ImoCheck> ImoZigzag10(const ZigzagMetrics& m, double lv) {
     << " deg (L/V = " << lv << " s)";
   b << std::setprecision(4) << "5.3.3.2 10/10 zig-zag second overshoot <= " << SecondOvershootLimit10(lv)
     << " deg (L/V = " << lv << " s)";
-  return {Check("initial_turning", "5.3.2 initial turning: 10 deg rudder, travel <= 2.5 L to 10 deg heading change",
-                "L", 2.5, m.reach_at_check_L),
-          Check("first_overshoot_10_10", a.str(), "deg", FirstOvershootLimit10(lv), m.first_overshoot_deg),
-          Check("second_overshoot_10_10", b.str(), "deg", SecondOvershootLimit10(lv), m.second_overshoot_deg)};
+  return {
+      Check("initial_turning",
+            "5.3.2 initial turning: 10 deg rudder, travel <= 2.5 L to 10 deg heading change", "L", 2.5,
+            m.reach_at_check_L),
+      Check("first_overshoot_10_10", a.str(), "deg", FirstOvershootLimit10(lv), m.first_overshoot_deg),
+      Check("second_overshoot_10_10", b.str(), "deg", SecondOvershootLimit10(lv), m.second_overshoot_deg)};
 }
 
 std::vector<ImoCheck> ImoZigzag20(const ZigzagMetrics& m) {
@@ -451,53 +462,62 @@ std::string ToJson(const TurningMetrics& m, double ts) {
   std::ostringstream j;
   j << "{\"execute_T\": " << JsonNum(m.execute_T) << ", \"side\": \"" << (m.side > 0 ? "starboard" : "port")
     << "\", \"rudder_deg\": " << JsonNum(m.rudder_deg) << ",\n    \"advance_L\": " << JsonNum(m.advance_L)
-    << ", \"transfer_L\": " << JsonNum(m.transfer_L) << ", \"tactical_diameter_L\": " << JsonNum(m.tactical_diameter_L)
+    << ", \"transfer_L\": " << JsonNum(m.transfer_L)
+    << ", \"tactical_diameter_L\": " << JsonNum(m.tactical_diameter_L)
     << ", \"advance_180_L\": " << JsonNum(m.advance_180_L) << ",\n    \"time_to_90_s\": " << JsonNum(m.t90_s)
     << ", \"time_to_180_s\": " << JsonNum(m.t180_s) << ", \"time_to_90_T\": " << JsonNum(m.T90)
     << ", \"time_to_180_T\": " << JsonNum(m.T180) << ",\n    \"steady\": " << (m.steady ? "true" : "false")
     << ", \"steady_diameter_L\": " << JsonNum(m.steady_diameter_L)
     << ", \"steady_diameter_2U_over_r_L\": " << JsonNum(m.steady_diameter_rate_L)
-    << ", \"steady_yaw_rate_per_T\": " << JsonNum(m.steady_r) << ", \"steady_r_prime\": " << JsonNum(m.steady_r_prime)
-    << ", \"steady_yaw_rate_deg_s\": " << JsonNum(m.steady_r_deg_s) << ",\n    \"approach_speed_u1\": " << JsonNum(m.U0)
-    << ", \"steady_speed_u1\": " << JsonNum(m.U_steady) << ", \"steady_surge_u1\": " << JsonNum(m.u_steady)
-    << ", \"speed_loss\": " << JsonNum(m.speed_loss) << ", \"drift_angle_deg\": " << JsonNum(m.drift_deg)
-    << ", \"max_heading_change_deg\": " << JsonNum(m.max_heading_change_deg) << ", \"time_scale_s\": " << JsonNum(ts)
-    << "}";
+    << ", \"steady_yaw_rate_per_T\": " << JsonNum(m.steady_r)
+    << ", \"steady_r_prime\": " << JsonNum(m.steady_r_prime)
+    << ", \"steady_yaw_rate_deg_s\": " << JsonNum(m.steady_r_deg_s)
+    << ",\n    \"approach_speed_u1\": " << JsonNum(m.U0) << ", \"steady_speed_u1\": " << JsonNum(m.U_steady)
+    << ", \"steady_surge_u1\": " << JsonNum(m.u_steady) << ", \"speed_loss\": " << JsonNum(m.speed_loss)
+    << ", \"drift_angle_deg\": " << JsonNum(m.drift_deg)
+    << ", \"max_heading_change_deg\": " << JsonNum(m.max_heading_change_deg)
+    << ", \"time_scale_s\": " << JsonNum(ts) << "}";
   return j.str();
 }
 
 std::string ToJson(const ZigzagMetrics& m) {
   std::ostringstream j;
-  j << "{\"check_deg\": " << JsonNum(m.check_deg) << ", \"execute_T\": " << JsonNum(m.execute_T) << ", \"side\": \""
-    << (m.side > 0 ? "starboard" : "port") << "\",\n    \"first_overshoot_deg\": " << JsonNum(m.first_overshoot_deg)
+  j << "{\"check_deg\": " << JsonNum(m.check_deg) << ", \"execute_T\": " << JsonNum(m.execute_T)
+    << ", \"side\": \"" << (m.side > 0 ? "starboard" : "port")
+    << "\",\n    \"first_overshoot_deg\": " << JsonNum(m.first_overshoot_deg)
     << ", \"second_overshoot_deg\": " << JsonNum(m.second_overshoot_deg)
     << ", \"time_to_first_reversal_s\": " << JsonNum(m.time_to_first_reversal_s)
     << ", \"time_to_first_reversal_T\": " << JsonNum(m.time_to_first_reversal_T)
     << ",\n    \"period_s\": " << JsonNum(m.period_s) << ", \"period_T\": " << JsonNum(m.period_T)
-    << ", \"reach_at_check_L\": " << JsonNum(m.reach_at_check_L) << ",\n    \"reversal_T\": " << Arr(m.reversal_T)
-    << ", \"overshoot_deg\": " << Arr(m.overshoot_deg) << ", \"overshoot_T\": " << Arr(m.overshoot_T)
-    << ", \"reversals_from\": \"" << (m.reversals_from_command ? "command" : "heading") << "\"}";
+    << ", \"reach_at_check_L\": " << JsonNum(m.reach_at_check_L)
+    << ",\n    \"reversal_T\": " << Arr(m.reversal_T) << ", \"overshoot_deg\": " << Arr(m.overshoot_deg)
+    << ", \"overshoot_T\": " << Arr(m.overshoot_T) << ", \"reversals_from\": \""
+    << (m.reversals_from_command ? "command" : "heading") << "\"}";
   return j.str();
 }
 
 std::string ToJson(const PullOutMetrics& m) {
   std::ostringstream j;
   j << "{\"release_T\": " << JsonNum(m.release_T) << ", \"r_release_per_T\": " << JsonNum(m.r_release)
-    << ", \"r_residual_per_T\": " << JsonNum(m.r_residual) << ", \"r_residual_deg_s\": " << JsonNum(m.r_residual_deg_s)
-    << ", \"residual_ratio\": " << JsonNum(m.residual_ratio) << ", \"stable\": " << (m.stable ? "true" : "false") << "}";
+    << ", \"r_residual_per_T\": " << JsonNum(m.r_residual)
+    << ", \"r_residual_deg_s\": " << JsonNum(m.r_residual_deg_s)
+    << ", \"residual_ratio\": " << JsonNum(m.residual_ratio)
+    << ", \"stable\": " << (m.stable ? "true" : "false") << "}";
   return j.str();
 }
 
 std::string ToJson(const SpiralMetrics& m) {
   std::ostringstream j;
-  j << "{\"zero_first_leg_deg\": " << JsonNum(m.zero_first_leg_deg) << ", \"zero_return_leg_deg\": "
-    << JsonNum(m.zero_return_leg_deg) << ", \"loop_width_deg\": " << JsonNum(m.loop_width_deg)
-    << ", \"loop_height_r_prime\": " << JsonNum(m.loop_height_r_prime) << ", \"has_loop\": "
-    << (m.has_loop ? "true" : "false") << ",\n    \"points\": [";
+  j << "{\"zero_first_leg_deg\": " << JsonNum(m.zero_first_leg_deg)
+    << ", \"zero_return_leg_deg\": " << JsonNum(m.zero_return_leg_deg)
+    << ", \"loop_width_deg\": " << JsonNum(m.loop_width_deg)
+    << ", \"loop_height_r_prime\": " << JsonNum(m.loop_height_r_prime)
+    << ", \"has_loop\": " << (m.has_loop ? "true" : "false") << ",\n    \"points\": [";
   for (std::size_t i = 0; i < m.points.size(); ++i) {
     const auto& p = m.points[i];
-    j << (i ? ",\n      " : "\n      ") << "{\"rudder_deg\": " << JsonNum(p.rudder_deg) << ", \"r_per_T\": " << JsonNum(p.r)
-      << ", \"r_prime\": " << JsonNum(p.r_prime) << ", \"r_deg_s\": " << JsonNum(p.r_deg_s) << ", \"leg\": " << p.leg << "}";
+    j << (i ? ",\n      " : "\n      ") << "{\"rudder_deg\": " << JsonNum(p.rudder_deg)
+      << ", \"r_per_T\": " << JsonNum(p.r) << ", \"r_prime\": " << JsonNum(p.r_prime)
+      << ", \"r_deg_s\": " << JsonNum(p.r_deg_s) << ", \"leg\": " << p.leg << "}";
   }
   j << "]}";
   return j.str();
@@ -507,9 +527,10 @@ std::string ToJson(const std::vector<ImoCheck>& c) {
   std::ostringstream j;
   j << "{";
   for (std::size_t i = 0; i < c.size(); ++i)
-    j << (i ? ",\n    " : "\n    ") << "\"" << c[i].id << "\": {\"criterion\": \"" << JsonEscape(c[i].criterion)
-      << "\", \"limit\": " << JsonNum(c[i].limit) << ", \"value\": " << JsonNum(c[i].value) << ", \"unit\": \""
-      << c[i].unit << "\", \"pass\": " << (c[i].pass ? "true" : "false") << ", \"result\": \""
+    j << (i ? ",\n    " : "\n    ") << "\"" << c[i].id << "\": {\"criterion\": \""
+      << JsonEscape(c[i].criterion) << "\", \"limit\": " << JsonNum(c[i].limit)
+      << ", \"value\": " << JsonNum(c[i].value) << ", \"unit\": \"" << c[i].unit
+      << "\", \"pass\": " << (c[i].pass ? "true" : "false") << ", \"result\": \""
       << (c[i].pass ? "pass" : "fail") << "\"}";
   j << "}";
   return j.str();

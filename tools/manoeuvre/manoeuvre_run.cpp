@@ -23,10 +23,22 @@ constexpr double kR2D = 57.29577951308232;
 class TeeRecorder : public Recorder {
  public:
   TeeRecorder(Recorder* a, Recorder* b) : a_(a), b_(b) {}
-  void Begin(const std::vector<std::string>& c) override { for (auto* r : {a_, b_}) if (r) r->Begin(c); }
-  void Row(const std::vector<double>& v) override { for (auto* r : {a_, b_}) if (r) r->Row(v); }
-  void End() override { for (auto* r : {a_, b_}) if (r) r->End(); }
-  void Abort() override { for (auto* r : {a_, b_}) if (r) r->Abort(); }
+  void Begin(const std::vector<std::string>& c) override {
+    for (auto* r : {a_, b_})
+      if (r) r->Begin(c);
+  }
+  void Row(const std::vector<double>& v) override {
+    for (auto* r : {a_, b_})
+      if (r) r->Row(v);
+  }
+  void End() override {
+    for (auto* r : {a_, b_})
+      if (r) r->End();
+  }
+  void Abort() override {
+    for (auto* r : {a_, b_})
+      if (r) r->Abort();
+  }
 
  private:
   Recorder *a_, *b_;
@@ -48,7 +60,8 @@ std::string OneVessel(const HullInfo& h, const std::string& name, double y_L) {
     << ", psi_deg: 0.0, u: " << h.approach.u << "}\n";
   if (!h.equipped) y << "    actuators:\n      - type: rudder_servo   # stops and rate from the hull URDF\n";
   if (!h.approach.command.empty())
-    y << "    commands: {" << h.approach.command << ": " << h.approach.command_value << "}   # held through the manoeuvre\n";
+    y << "    commands: {" << h.approach.command << ": " << h.approach.command_value
+      << "}   # held through the manoeuvre\n";
   if (!h.approach.states.empty()) {
     y << "    initial_states: {";
     for (std::size_t i = 0; i < h.approach.states.size(); ++i)
@@ -63,7 +76,8 @@ std::string VesselYaml(const HullInfo& h) { return "vessels:\n" + OneVessel(h, "
 }  // namespace
 
 const std::vector<std::string>& ManoeuvreTypes() {
-  static const std::vector<std::string> t{"turning_circle", "zigzag_10_10", "zigzag_20_20", "pull_out", "spiral"};
+  static const std::vector<std::string> t{"turning_circle", "zigzag_10_10", "zigzag_20_20", "pull_out",
+                                          "spiral"};
   return t;
 }
 
@@ -72,7 +86,8 @@ HullInfo ProbeHull(PluginHost& host, const std::string& hull_yaml, bool trim, do
   h.approach_mode = trim ? "trimmed" : "zero_rudder";
   h.path = fs::absolute(hull_yaml).lexically_normal().string();
   if (!fs::is_regular_file(h.path))
-    throw ConfigError(hull_yaml + ": error: cannot read the hull file; give a hull YAML such as "
+    throw ConfigError(hull_yaml +
+                      ": error: cannot read the hull file; give a hull YAML such as "
                       "hulls/mariner/mariner.yaml");
   // The hull is loaded (and checked, with file:line errors) through a one-vessel scenario
   // in a temporary directory; it names the hull by its absolute path.
@@ -100,14 +115,17 @@ HullInfo ProbeHull(PluginHost& host, const std::string& hull_yaml, bool trim, do
   } catch (const std::exception&) {
     // the scenario loader reports what is wrong with the file, at its line
   }
-  WriteFileAtomic(probe, "scenario: hull_probe\ntime: {integrator: rk4, dt_T: 0.01, t_end_T: 0.1}\n" + VesselYaml(h));
+  WriteFileAtomic(
+      probe, "scenario: hull_probe\ntime: {integrator: rk4, dt_T: 0.01, t_end_T: 0.1}\n" + VesselYaml(h));
   auto s = Scenario::Load(probe, host);
   for (const auto& a : s->vessels()[0].actuators) h.actuator_types.push_back(a.type);
   {  // name and service speed (the loader has accepted the file)
     YAML::Node n = YAML::LoadFile(h.path);
     h.name = n["name"] ? n["name"].as<std::string>() : fs::path(h.path).stem().string();
-    if (n["coefficients"] && n["coefficients"]["u0"]) h.u0 = n["coefficients"]["u0"].as<double>();
-    else if (n["conventions"] && n["conventions"]["u0"]) h.u0 = n["conventions"]["u0"].as<double>();
+    if (n["coefficients"] && n["coefficients"]["u0"])
+      h.u0 = n["coefficients"]["u0"].as<double>();
+    else if (n["conventions"] && n["conventions"]["u0"])
+      h.u0 = n["conventions"]["u0"].as<double>();
   }
   const Hull& hull = *s->vessels()[0].hull;
   const HullGeometry& g = hull.geometry();
@@ -132,11 +150,12 @@ HullInfo ProbeHull(PluginHost& host, const std::string& hull_yaml, bool trim, do
   return h;
 }
 
-std::string ScenarioYaml(const HullInfo& h, const std::string& type, double dt_T, const std::string& side, double rudder_deg,
-                         double sample_T) {
+std::string ScenarioYaml(const HullInfo& h, const std::string& type, double dt_T, const std::string& side,
+                         double rudder_deg, double sample_T) {
   const double per = std::isfinite(sample_T) ? sample_T : dt_T;
   std::ostringstream trim;
-  trim << std::setprecision(17) << "    trim_deg: " << h.approach.rudder_deg << "   # the rudder of the steady approach\n";
+  trim << std::setprecision(17) << "    trim_deg: " << h.approach.rudder_deg
+       << "   # the rudder of the steady approach\n";
   std::ostringstream y;
   y << std::setprecision(12);
   const double tc_rudder = std::isfinite(rudder_deg) ? rudder_deg : std::min(35.0, h.stops_deg);
@@ -146,43 +165,52 @@ std::string ScenarioYaml(const HullInfo& h, const std::string& type, double dt_T
   g << std::setprecision(12);
   if (type == "turning_circle") {
     t_end = 100;
-    g << "  - type: turning_circle\n    vessel: ship\n    period_T: " << per << "\n    rudder_deg: " << tc_rudder
-      << "   # 35 deg, or the rudder stops if smaller\n    side: " << side << "\n    start_T: 2.0\n" << trim.str();
+    g << "  - type: turning_circle\n    vessel: ship\n    period_T: " << per
+      << "\n    rudder_deg: " << tc_rudder
+      << "   # 35 deg, or the rudder stops if smaller\n    side: " << side << "\n    start_T: 2.0\n"
+      << trim.str();
   } else if (type == "zigzag_10_10" || type == "zigzag_20_20") {
     const double d = std::isfinite(rudder_deg) ? rudder_deg : type == "zigzag_10_10" ? 10.0 : 20.0;
     t_end = 40;  // 4 reversals + the last check crossing end by T ~ 25 for both Mariners
     g << "  - type: zigzag\n    vessel: ship\n    period_T: " << per << "\n    rudder_deg: " << d
-      << "\n    heading_deg: " << d << "\n    cycles: 2\n    side: " << side << "\n    start_T: 2.0\n" << trim.str();
+      << "\n    heading_deg: " << d << "\n    cycles: 2\n    side: " << side << "\n    start_T: 2.0\n"
+      << trim.str();
   } else if (type == "pull_out") {
     // Both sides: vessel "ship" turns to `side`, "ship_other" (20 L away) to the other side.
     t_end = 95;
     const std::string other = side == "starboard" ? "port" : "starboard";
-    for (const auto& v : {std::make_pair(std::string("ship"), side), std::make_pair(std::string("ship_other"), other)})
-      g << "  - type: pull_out\n    id: pull_out_" << v.first << "\n    vessel: " << v.first << "\n    period_T: " << per
-        << "\n    rudder_deg: " << (std::isfinite(rudder_deg) ? rudder_deg : std::min(20.0, h.stops_deg)) << "\n    side: "
-        << v.second << "\n    start_T: 2.0\n    min_hold_T: 10.0\n    hold_T: 40.0\n    steady_tol: 0.002\n"
-        << "    steady_window_T: 2.0\n" << trim.str();
+    for (const auto& v :
+         {std::make_pair(std::string("ship"), side), std::make_pair(std::string("ship_other"), other)})
+      g << "  - type: pull_out\n    id: pull_out_" << v.first << "\n    vessel: " << v.first
+        << "\n    period_T: " << per
+        << "\n    rudder_deg: " << (std::isfinite(rudder_deg) ? rudder_deg : std::min(20.0, h.stops_deg))
+        << "\n    side: " << v.second
+        << "\n    start_T: 2.0\n    min_hold_T: 10.0\n    hold_T: 40.0\n    steady_tol: 0.002\n"
+        << "    steady_window_T: 2.0\n"
+        << trim.str();
   } else if (type == "spiral") {
     const double dwell = 25.0;
     const int nsteps = 37;  // the default sequence of the spiral law: 25 .. -25 .. 25
     t_end = 2.0 + dwell * nsteps;
-    g << "  - type: spiral\n    vessel: ship\n    period_T: " << per << "\n    dwell_T: " << dwell << "\n    start_T: 2.0\n"
+    g << "  - type: spiral\n    vessel: ship\n    period_T: " << per << "\n    dwell_T: " << dwell
+      << "\n    start_T: 2.0\n"
       << trim.str();
   } else {
-    throw ConfigError("unknown manoeuvre type '" + type + "'; known: turning_circle, zigzag_10_10, zigzag_20_20, pull_out, spiral, all");
+    throw ConfigError("unknown manoeuvre type '" + type +
+                      "'; known: turning_circle, zigzag_10_10, zigzag_20_20, pull_out, spiral, all");
   }
   y << "# Standard manoeuvre '" << type << "' for " << h.name << " (generated by helmsman manoeuvre;\n"
     << "# plugins/manoeuvres/README.md). Rudder sign: delta > 0 turns to port.\n"
     << "scenario: " << h.name << "_" << type << "\n"
-    << "description: \"" << type << " of " << h.name << " after a steady approach at u = " << h.approach.u << " u1 ("
-    << h.approach_mode << ", rudder " << h.approach.rudder_deg << " deg"
-    << (h.approach.command.empty() ? std::string()
-                                   : ", " + h.approach.command + " " + std::to_string(h.approach.command_value))
+    << "description: \"" << type << " of " << h.name << " after a steady approach at u = " << h.approach.u
+    << " u1 (" << h.approach_mode << ", rudder " << h.approach.rudder_deg << " deg"
+    << (h.approach.command.empty()
+            ? std::string()
+            : ", " + h.approach.command + " " + std::to_string(h.approach.command_value))
     << ")\"\n"
     << "time:\n  integrator: rk4\n  dt_T: " << dt_T << "\n  t_end_T: " << t_end << "\n"
     << VesselYaml(h);
-  if (type == "pull_out")
-    y << OneVessel(h, "ship_other", 20.0);
+  if (type == "pull_out") y << OneVessel(h, "ship_other", 20.0);
   y << "guidance:\n" << g.str();
   return y.str();
 }
@@ -194,7 +222,8 @@ ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string
   out.type = type;
   if (type != "pull_out" && type != "spiral") out.side = side;
   const std::string text = ScenarioYaml(h, type, dt_T, side, rudder_deg, sample_T);
-  fs::path dir = run_dir.empty() ? fs::temp_directory_path() / fs::unique_path("helmsman-manoeuvre-%%%%%%%%") : fs::path(run_dir);
+  fs::path dir = run_dir.empty() ? fs::temp_directory_path() / fs::unique_path("helmsman-manoeuvre-%%%%%%%%")
+                                 : fs::path(run_dir);
   OutputDir od(dir.string());  // removed again (with the generated scenario) if the run fails
   od.Create();
   const std::string file = od.File("scenario.yaml");
@@ -242,8 +271,9 @@ ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string
     out.pull_out_other = PullOut(o);
     const double dr = std::fabs(out.pull_out.r_residual - out.pull_out_other.r_residual);
     out.pull_out_stable = dr < 0.1 * std::fabs(out.pull_out.r_release);
-    out.metrics_json = "{\"" + side + "\": " + ToJson(out.pull_out) + ",\n    \"" + (side == "starboard" ? "port" : "starboard") +
-                       "\": " + ToJson(out.pull_out_other) + ",\n    \"residual_difference_per_T\": " + JsonNum(dr) +
+    out.metrics_json = "{\"" + side + "\": " + ToJson(out.pull_out) + ",\n    \"" +
+                       (side == "starboard" ? "port" : "starboard") + "\": " + ToJson(out.pull_out_other) +
+                       ",\n    \"residual_difference_per_T\": " + JsonNum(dr) +
                        ", \"directionally_stable\": " + (out.pull_out_stable ? "true" : "false") + "}";
   } else if (type == "spiral") {
     out.spiral = Spiral(out.track);
@@ -252,24 +282,32 @@ ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string
   out.imo_json = ToJson(out.imo);
   if (!run_dir.empty()) {
     std::ostringstream j;
-    j << "{\n  \"scenario\": \"" << JsonEscape(s->name()) << "\",\n  \"description\": \"" << JsonEscape(s->description())
-      << "\",\n  \"file\": \"" << JsonEscape(file) << "\",\n  \"manoeuvre\": \"" << type << "\",\n  \"integrator\": \""
-      << s->integrator().scheme << "\",\n  \"dt_T\": " << JsonNum(dt_T) << ",\n  \"dt_s\": " << JsonNum(dt_T * s->time_scale_s())
-      << ",\n  \"t_end_T\": " << JsonNum(r.T_end) << ",\n  \"t_end_s\": " << JsonNum(r.T_end * s->time_scale_s())
+    j << "{\n  \"scenario\": \"" << JsonEscape(s->name()) << "\",\n  \"description\": \""
+      << JsonEscape(s->description()) << "\",\n  \"file\": \"" << JsonEscape(file)
+      << "\",\n  \"manoeuvre\": \"" << type << "\",\n  \"integrator\": \"" << s->integrator().scheme
+      << "\",\n  \"dt_T\": " << JsonNum(dt_T) << ",\n  \"dt_s\": " << JsonNum(dt_T * s->time_scale_s())
+      << ",\n  \"t_end_T\": " << JsonNum(r.T_end)
+      << ",\n  \"t_end_s\": " << JsonNum(r.T_end * s->time_scale_s())
       << ",\n  \"time_scale_s\": " << JsonNum(s->time_scale_s()) << ",\n  \"steps\": " << r.steps
       << ",\n  \"wall_time_s\": " << JsonNum(r.wall_s) << ",\n  \"reference_vessel\": \"ship\",\n"
-      << "  \"vessels\": [{\"name\": \"ship\", \"hull\": \"" << JsonEscape(h.path) << "\", \"length_ft\": " << JsonNum(h.length_ft)
-      << ", \"length_L\": 1.0, \"beam_L\": " << JsonNum(h.beam_L) << ", \"actuators\": [" << [&] {
-           std::string a;
-           for (const auto& t : h.actuator_types) a += (a.empty() ? "\"" : ", \"") + JsonEscape(t) + "\"";
-           return a;
-         }() << "]}],\n"
-      << "  \"approach\": {\"mode\": \"" << h.approach_mode << "\", \"rudder_trim_deg\": " << JsonNum(h.approach.rudder_deg)
-      << ", \"speed_u1\": " << JsonNum(h.approach.u) << ", \"speed_m_s\": " << JsonNum(h.approach.u * h.speed_kt * 1852.0 / 3600.0)
-      << ", \"command\": \"" << JsonEscape(h.approach.command) << "\", \"command_value\": "
+      << "  \"vessels\": [{\"name\": \"ship\", \"hull\": \"" << JsonEscape(h.path)
+      << "\", \"length_ft\": " << JsonNum(h.length_ft)
+      << ", \"length_L\": 1.0, \"beam_L\": " << JsonNum(h.beam_L) << ", \"actuators\": [" <<
+        [&] {
+          std::string a;
+          for (const auto& t : h.actuator_types) a += (a.empty() ? "\"" : ", \"") + JsonEscape(t) + "\"";
+          return a;
+        }()
+      << "]}],\n"
+      << "  \"approach\": {\"mode\": \"" << h.approach_mode
+      << "\", \"rudder_trim_deg\": " << JsonNum(h.approach.rudder_deg)
+      << ", \"speed_u1\": " << JsonNum(h.approach.u)
+      << ", \"speed_m_s\": " << JsonNum(h.approach.u * h.speed_kt * 1852.0 / 3600.0) << ", \"command\": \""
+      << JsonEscape(h.approach.command) << "\", \"command_value\": "
       << (h.approach.command.empty() ? std::string("null") : JsonNum(h.approach.command_value))
       << ", \"residual\": " << JsonNum(h.approach.residual) << "},\n"
-      << "  \"hull\": {\"name\": \"" << JsonEscape(h.name) << "\", \"rudder_stops_deg\": " << JsonNum(h.stops_deg)
+      << "  \"hull\": {\"name\": \"" << JsonEscape(h.name)
+      << "\", \"rudder_stops_deg\": " << JsonNum(h.stops_deg)
       << ", \"rudder_rate_deg_s\": " << JsonNum(h.rate_deg_s) << ", \"service_speed_u1\": " << JsonNum(h.u0)
       << ", \"length_m\": " << JsonNum(h.length_m()) << ", \"speed_m_s\": " << JsonNum(h.speed_m_s())
       << ", \"L_over_V_s\": " << JsonNum(lv) << "},\n"
@@ -285,14 +323,17 @@ std::string ReportMarkdown(const HullInfo& h, const std::vector<ManoeuvreRun>& r
                            const std::vector<std::string>& figures) {
   std::ostringstream md;
   md << "# Standard manoeuvres: " << h.name << "\n\n"
-     << "Hull `" << h.path << "`. L = " << Fmt(h.length_m(), 2) << " m, service speed " << Fmt(h.u0 * h.speed_kt, 2)
-     << " kt (V = " << Fmt(h.speed_m_s(), 3) << " m/s), L/V = " << Fmt(h.L_over_V_s(), 2) << " s. Rudder stops +-"
-     << Fmt(h.stops_deg, 1) << " deg, rate " << Fmt(h.rate_deg_s, 1) << " deg/s. RK4, dt_T = " << dt_T
+     << "Hull `" << h.path << "`. L = " << Fmt(h.length_m(), 2) << " m, service speed "
+     << Fmt(h.u0 * h.speed_kt, 2) << " kt (V = " << Fmt(h.speed_m_s(), 3)
+     << " m/s), L/V = " << Fmt(h.L_over_V_s(), 2) << " s. Rudder stops +-" << Fmt(h.stops_deg, 1)
+     << " deg, rate " << Fmt(h.rate_deg_s, 1) << " deg/s. RK4, dt_T = " << dt_T
      << ". Lengths in L, times in s.\n\n"
-     << "**Approach** (" << h.approach_mode << "): steady straight run at u = " << Fmt(h.approach.u, 4) << " u1 ("
-     << Fmt(h.approach.u * h.speed_m_s() / h.u0, 4) << " m/s), trim rudder " << Fmt(h.approach.rudder_deg, 4) << " deg"
-     << (h.approach.command.empty() ? std::string("")
-                                    : ", " + h.approach.command + " = " + Fmt(h.approach.command_value, 4) + " (held)")
+     << "**Approach** (" << h.approach_mode << "): steady straight run at u = " << Fmt(h.approach.u, 4)
+     << " u1 (" << Fmt(h.approach.u * h.speed_m_s() / h.u0, 4) << " m/s), trim rudder "
+     << Fmt(h.approach.rudder_deg, 4) << " deg"
+     << (h.approach.command.empty()
+             ? std::string("")
+             : ", " + h.approach.command + " = " + Fmt(h.approach.command_value, 4) + " (held)")
      << "; every manoeuvre angle is taken from the trim rudder. Largest residual d/dT "
      << Fmt(h.approach.residual * 1e12, 3) << "e-12.\n\n";
   for (const auto& r : runs) {
@@ -301,11 +342,13 @@ std::string ReportMarkdown(const HullInfo& h, const std::vector<ManoeuvreRun>& r
       const auto& m = r.turning;
       md << "| metric | value |\n|---|---|\n"
          << "| rudder (steady) | " << Fmt(m.rudder_deg, 2) << " deg |\n"
-         << "| advance at 90 deg | " << Fmt(m.advance_L) << " L |\n| transfer at 90 deg | " << Fmt(m.transfer_L) << " L |\n"
+         << "| advance at 90 deg | " << Fmt(m.advance_L) << " L |\n| transfer at 90 deg | "
+         << Fmt(m.transfer_L) << " L |\n"
          << "| tactical diameter (transfer at 180 deg) | " << Fmt(m.tactical_diameter_L) << " L |\n"
          << "| steady turning diameter (circle fit) | " << Fmt(m.steady_diameter_L) << " L |\n"
          << "| steady turning diameter (2U/r) | " << Fmt(m.steady_diameter_rate_L) << " L |\n"
-         << "| steady yaw rate | " << Fmt(m.steady_r_deg_s, 4) << " deg/s (r' = " << Fmt(m.steady_r_prime, 4) << ") |\n"
+         << "| steady yaw rate | " << Fmt(m.steady_r_deg_s, 4) << " deg/s (r' = " << Fmt(m.steady_r_prime, 4)
+         << ") |\n"
          << "| speed loss (1 - U/U0, U = sqrt(u^2+v^2)) | " << Fmt(100 * m.speed_loss, 2) << " % |\n"
          << "| surge speed loss (1 - u/u0) | " << Fmt(100 * (1 - m.u_steady / m.U0), 2) << " % |\n"
          << "| drift angle | " << Fmt(m.drift_deg, 2) << " deg |\n"
@@ -319,36 +362,40 @@ std::string ReportMarkdown(const HullInfo& h, const std::vector<ManoeuvreRun>& r
          << "| period (reversal 1 -> 3) | " << Fmt(m.period_s, 1) << " s |\n"
          << "| path travelled to the check heading | " << Fmt(m.reach_at_check_L) << " L |\n\n";
     } else if (r.type == "pull_out") {
-      md << "| side | release T | r at release (rad/T) | residual r (rad/T) | residual r (deg/s) |\n|---|---|---|---|---|\n";
+      md << "| side | release T | r at release (rad/T) | residual r (rad/T) | residual r (deg/s) "
+            "|\n|---|---|---|---|---|\n";
       for (const auto* m : {&r.pull_out, &r.pull_out_other})
-        md << "| " << (m == &r.pull_out ? "first" : "opposite") << " | " << Fmt(m->release_T, 2) << " | " << Fmt(m->r_release, 4)
-           << " | " << Fmt(m->r_residual, 5) << " | " << Fmt(m->r_residual_deg_s, 4) << " |\n";
+        md << "| " << (m == &r.pull_out ? "first" : "opposite") << " | " << Fmt(m->release_T, 2) << " | "
+           << Fmt(m->r_release, 4) << " | " << Fmt(m->r_residual, 5) << " | " << Fmt(m->r_residual_deg_s, 4)
+           << " |\n";
       md << "\nDirectionally stable (both residual rates agree within 10 % of the release rate): "
          << (r.pull_out_stable ? "yes" : "no") << ".\n\n";
     } else if (r.type == "spiral") {
       const auto& m = r.spiral;
-      md << "Loop width " << Fmt(m.loop_width_deg, 2) << " deg (r' = 0 at " << Fmt(m.zero_first_leg_deg, 2) << " deg on the first leg, "
-         << Fmt(m.zero_return_leg_deg, 2) << " deg on the return leg); loop height " << Fmt(m.loop_height_r_prime, 4)
-         << " in r'. " << (m.has_loop ? "Hysteresis loop: directionally unstable." : "No loop.") << "\n\n"
+      md << "Loop width " << Fmt(m.loop_width_deg, 2) << " deg (r' = 0 at " << Fmt(m.zero_first_leg_deg, 2)
+         << " deg on the first leg, " << Fmt(m.zero_return_leg_deg, 2)
+         << " deg on the return leg); loop height " << Fmt(m.loop_height_r_prime, 4) << " in r'. "
+         << (m.has_loop ? "Hysteresis loop: directionally unstable." : "No loop.") << "\n\n"
          << "| leg | rudder deg | r' | r deg/s |\n|---|---|---|---|\n";
       for (const auto& p : m.points)
-        md << "| " << p.leg << " | " << Fmt(p.rudder_deg, 1) << " | " << Fmt(p.r_prime, 4) << " | " << Fmt(p.r_deg_s, 4) << " |\n";
+        md << "| " << p.leg << " | " << Fmt(p.rudder_deg, 1) << " | " << Fmt(p.r_prime, 4) << " | "
+           << Fmt(p.r_deg_s, 4) << " |\n";
       md << "\n";
     }
     if (!r.imo.empty()) {
       md << "| IMO MSC.137(76) criterion | limit | value | result |\n|---|---|---|---|\n";
       for (const auto& c : r.imo)
-        md << "| " << c.criterion << " | " << Fmt(c.limit, 2) << " " << c.unit << " | " << Fmt(c.value, 3) << " " << c.unit
-           << " | " << (c.pass ? "pass" : "**fail**") << " |\n";
+        md << "| " << c.criterion << " | " << Fmt(c.limit, 2) << " " << c.unit << " | " << Fmt(c.value, 3)
+           << " " << c.unit << " | " << (c.pass ? "pass" : "**fail**") << " |\n";
       md << "\n";
     }
     const std::string dir = r.type + (r.side == "port" ? "_port" : "");
     for (const auto& f : figures)
-      if (f.rfind(dir + "/", 0) == 0)
-        md << "![" << f << "](" << f << ")\n";
+      if (f.rfind(dir + "/", 0) == 0) md << "![" << f << "](" << f << ")\n";
     md << "\n";
   }
-  md << "IMO criteria: Resolution MSC.137(76), Standards for ship manoeuvrability, Annex 5.3 (stopping ability not assessed).\n";
+  md << "IMO criteria: Resolution MSC.137(76), Standards for ship manoeuvrability, Annex 5.3 (stopping "
+        "ability not assessed).\n";
   return md.str();
 }
 

@@ -10,9 +10,9 @@
 namespace helmsman::manoeuvre {
 
 struct HullInfo {
-  std::string path, name;          // absolute hull YAML path; the hull's `name:`
-  double stops_deg = 30, rate_deg_s = 2;   // rudder servo limits (from the hull's URDF)
-  double u0 = 1.0;                 // service speed, units of u1 (coefficients.u0 / conventions.u0)
+  std::string path, name;                 // absolute hull YAML path; the hull's `name:`
+  double stops_deg = 30, rate_deg_s = 2;  // rudder servo limits (from the hull's URDF)
+  double u0 = 1.0;                        // service speed, units of u1 (coefficients.u0 / conventions.u0)
   double length_ft = 0, beam_L = 0.144, speed_kt = 0, time_scale_s = 1;
   // The hull file's default equipment (its actuators and approach command), if it has one;
   // else the vessel gets a rudder_servo.
@@ -42,12 +42,13 @@ const std::vector<std::string>& ManoeuvreTypes();
 // pull_out 20 deg; spiral +-25 deg Dieudonne sequence.
 // sample_T: the guidance sample period (default dt_T; a multiple of dt_T).
 // rudder_deg (turning_circle, zig-zags, pull_out): overrides the standard angle when finite.
-std::string ScenarioYaml(const HullInfo& h, const std::string& type, double dt_T, const std::string& side = "starboard",
-                         double rudder_deg = kNaN, double sample_T = kNaN);
+std::string ScenarioYaml(const HullInfo& h, const std::string& type, double dt_T,
+                         const std::string& side = "starboard", double rudder_deg = kNaN,
+                         double sample_T = kNaN);
 
 struct ManoeuvreRun {
   std::string type;
-  std::string side;               // starboard or port (turning circle and zig-zags)
+  std::string side;  // starboard or port (turning circle and zig-zags)
   Track track;
   std::string metrics_json, imo_json;
   std::vector<ImoCheck> imo;
@@ -63,8 +64,8 @@ struct ManoeuvreRun {
 // Runs one manoeuvre. run_dir: writes run_dir/scenario.yaml, timeseries.csv, summary.json;
 // "" runs from a temporary scenario file and writes nothing else.
 ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string& type, double dt_T,
-                          const std::string& run_dir, const std::string& side = "starboard", double rudder_deg = kNaN,
-                          double sample_T = kNaN);
+                          const std::string& run_dir, const std::string& side = "starboard",
+                          double rudder_deg = kNaN, double sample_T = kNaN);
 
 // The markdown report of a set of runs of one hull.
 std::string ReportMarkdown(const HullInfo& h, const std::vector<ManoeuvreRun>& runs, double dt_T,

@@ -65,7 +65,8 @@ class CostRecorder : public Recorder {
         if (columns[i] == name) return i;
       std::string known;
       for (const auto& c : columns) known += (known.empty() ? "" : ", ") + c;
-      FailAt(entry, "signal", s_.file, "the scenario records no signal '" + name + "'", "recorded signals: " + known);
+      FailAt(entry, "signal", s_.file, "the scenario records no signal '" + name + "'",
+             "recorded signals: " + known);
     };
     iT_ = find("T", ConfigNode());
     term_idx_.clear();
@@ -83,7 +84,8 @@ class CostRecorder : public Recorder {
       return;
     }
     for (std::size_t k = 0; k < s_.limits.size(); ++k)
-      if (!(std::fabs(s_.limits[k].scale * v[limit_idx_[k]]) <= s_.limits[k].max_abs)) throw LimitHit{s_.limits[k].cost};
+      if (!(std::fabs(s_.limits[k].scale * v[limit_idx_[k]]) <= s_.limits[k].max_abs))
+        throw LimitHit{s_.limits[k].cost};
     double g = 0;
     for (std::size_t k = 0; k < s_.terms.size(); ++k) {
       const CostTerm& t = s_.terms[k];
@@ -135,11 +137,13 @@ Loaded LoadSpec(const std::string& path, PluginHost& host) {
   s.description = root.Optional<std::string>("description", "");
   s.scenario_file = root.Path("scenario");
   if (!boost::filesystem::exists(s.scenario_file))
-    root.Child("scenario").Fail("no such file '" + s.scenario_file + "'", "a scenario YAML, relative to this file");
+    root.Child("scenario")
+        .Fail("no such file '" + s.scenario_file + "'", "a scenario YAML, relative to this file");
   s.text = ReadText(path) + "\n---\n" + ReadText(s.scenario_file);
 
   ConfigNode ps = root.Child("parameters");
-  if (!ps.IsSequence() || ps.Items().empty()) ps.Fail("must be a non-empty list", "- {name, tunable|set, lower, upper, start}");
+  if (!ps.IsSequence() || ps.Items().empty())
+    ps.Fail("must be a non-empty list", "- {name, tunable|set, lower, upper, start}");
   for (const ConfigNode& p : ps.Items()) {
     Parameter q;
     q.node = p;
@@ -147,7 +151,8 @@ Loaded LoadSpec(const std::string& path, PluginHost& host) {
     for (const auto& o : s.params)
       if (o.name == q.name) p.Child("name").Fail("duplicate parameter name '" + q.name + "'", "");
     const bool t = p.Has("tunable"), o = p.Has("set");
-    if (t == o) p.Fail("give exactly one of 'tunable' (a ScenarioData tunable path) and 'set' (a --set path)", "");
+    if (t == o)
+      p.Fail("give exactly one of 'tunable' (a ScenarioData tunable path) and 'set' (a --set path)", "");
     q.tunable = t;
     q.path = p.Require<std::string>(t ? "tunable" : "set");
     q.lower = p.Number("lower");
@@ -173,7 +178,10 @@ Loaded LoadSpec(const std::string& path, PluginHost& host) {
     k.node = t;
     k.signal = t.Require<std::string>("signal");
     const std::string kind = t.Choice("kind", {"iae", "itae", "ise", "itse"}, "iae");
-    k.kind = kind == "iae" ? CostTerm::kIAE : kind == "itae" ? CostTerm::kITAE : kind == "ise" ? CostTerm::kISE : CostTerm::kITSE;
+    k.kind = kind == "iae"    ? CostTerm::kIAE
+             : kind == "itae" ? CostTerm::kITAE
+             : kind == "ise"  ? CostTerm::kISE
+                              : CostTerm::kITSE;
     k.weight = t.Number("weight", 1.0, -1e12, 1e12);
     k.target = t.Number("target", 0.0, -1e12, 1e12);
     k.scale = t.Number("scale", 1.0, -1e12, 1e12);
@@ -277,15 +285,17 @@ Objective::Objective(const Spec& spec, PluginHost& host) : spec_(spec), host_(ho
       std::string why = Reason(e);
       const std::string own = "tunable '" + p.path + "': ";
       if (why.rfind(own, 0) == 0) why = why.substr(own.size());
-      FailAt(p.node, "tunable", spec.file, "'" + p.path + "' is not a tunable of " + spec.scenario_file + ": " + why, "");
+      FailAt(p.node, "tunable", spec.file,
+             "'" + p.path + "' is not a tunable of " + spec.scenario_file + ": " + why, "");
     }
   }
   CostRecorder r(spec_);
   r.Begin(RecordColumns(check));
   const double t_end = check.integrator().t_end_T;
   if (!spec.window.IsNull() && (spec.t0 < 0 || spec.t1 > t_end + 1e-9 * std::max(1.0, t_end)))
-    spec.window.Fail("[" + FormatNumber(spec.t0) + ", " + FormatNumber(spec.t1) + "] is not within the run (the scenario " +
-                         spec.scenario_file + " runs from T = 0 to t_end_T = " + FormatNumber(t_end) + ")",
+    spec.window.Fail("[" + FormatNumber(spec.t0) + ", " + FormatNumber(spec.t1) +
+                         "] is not within the run (the scenario " + spec.scenario_file +
+                         " runs from T = 0 to t_end_T = " + FormatNumber(t_end) + ")",
                      "allowed: 0 <= T0 < T1 <= " + FormatNumber(t_end));
 }
 
@@ -323,7 +333,8 @@ void Objective::EvaluateBatch(const std::vector<std::vector<double>>& xs, std::v
   // (loaded here, serially: plugin loading is not thread-safe).
   std::vector<std::unique_ptr<Scenario>> own;
   if (!all_tunable_)
-    for (const auto& x : xs) own.push_back(Scenario::Load(spec_.scenario_file, host_, SetOverrides(spec_, x)));
+    for (const auto& x : xs)
+      own.push_back(Scenario::Load(spec_.scenario_file, host_, SetOverrides(spec_, x)));
   auto scen = [&](std::size_t i) -> const Scenario& { return all_tunable_ ? *scenario_ : *own[i]; };
   const std::size_t nt = std::min<std::size_t>(n, static_cast<std::size_t>(std::max(1, threads_)));
   std::vector<std::exception_ptr> err(n);
@@ -358,7 +369,9 @@ OptimProblem Objective::Problem() const {
   }
   p.budget = spec_.budget;
   p.tolerances = spec_.tolerances;
-  p.evaluate = [this](const std::vector<std::vector<double>>& x, std::vector<double>& f) { EvaluateBatch(x, f); };
+  p.evaluate = [this](const std::vector<std::vector<double>>& x, std::vector<double>& f) {
+    EvaluateBatch(x, f);
+  };
   return p;
 }
 

@@ -20,10 +20,10 @@ namespace helmsman::optimize {
 
 struct Parameter {
   std::string name;
-  bool tunable = true;       // true: ScenarioData::SetTunable(path); false: --set path=value
+  bool tunable = true;  // true: ScenarioData::SetTunable(path); false: --set path=value
   std::string path;
   double lower = 0, upper = 0, start = 0;
-  ConfigNode node;           // its parameters[i] entry (error positions; null if built in code)
+  ConfigNode node;  // its parameters[i] entry (error positions; null if built in code)
 };
 
 // One term of the cost: weight * integral over the window of w(T) * h(e), with
@@ -33,7 +33,7 @@ struct CostTerm {
   std::string signal;
   enum Kind { kIAE, kITAE, kISE, kITSE } kind = kIAE;
   double weight = 1, target = 0, scale = 1;
-  ConfigNode node;           // its cost.terms[i] entry (null if built in code)
+  ConfigNode node;  // its cost.terms[i] entry (null if built in code)
 };
 
 // |scale * signal| > max_abs anywhere in the window: the run stops and the cost is `cost`
@@ -41,7 +41,7 @@ struct CostTerm {
 struct Limit {
   std::string signal;
   double max_abs = 0, scale = 1, cost = 1e6;
-  ConfigNode node;           // its cost.limits[i] entry (null if built in code)
+  ConfigNode node;  // its cost.limits[i] entry (null if built in code)
 };
 
 struct Spec {
@@ -50,14 +50,14 @@ struct Spec {
   std::vector<Parameter> params;
   std::vector<CostTerm> terms;
   std::vector<Limit> limits;
-  double t0 = 0, t1 = 1e300;            // cost window, T
-  ConfigNode window;                    // cost.window_T (null: the whole run)
-  double numerical_error_cost = 1e6;    // cost of a run that blows up (NaN: rethrow)
+  double t0 = 0, t1 = 1e300;          // cost window, T
+  ConfigNode window;                  // cost.window_T (null: the whole run)
+  double numerical_error_cost = 1e6;  // cost of a run that blows up (NaN: rethrow)
   std::string optimizer_type;
   OptimBudget budget;
   OptimTolerances tolerances;
-  int threads = 0;                      // 0: std::thread::hardware_concurrency()
-  std::string text;                     // the YAML text and the scenario text (fingerprint)
+  int threads = 0;   // 0: std::thread::hardware_concurrency()
+  std::string text;  // the YAML text and the scenario text (fingerprint)
 };
 
 // Reads and checks an optimisation file (strict keys, file:line:col errors). The optimizer
@@ -89,7 +89,7 @@ class Objective {
   double Run(const Scenario& s, const std::vector<double>& x) const;
   const Spec& spec_;
   PluginHost& host_;
-  std::unique_ptr<Scenario> scenario_;   // when every parameter is tunable
+  std::unique_ptr<Scenario> scenario_;  // when every parameter is tunable
   bool all_tunable_ = true;
   int threads_ = 1;
 };

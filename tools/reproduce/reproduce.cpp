@@ -32,8 +32,8 @@ namespace fs = boost::filesystem;
 
 namespace {
 
-constexpr double kLFt = 527.8;        // ship length, ft (seed lines 78, 309)
-constexpr double kLuc = 20.84765;     // L/u1, s (every program, e.g. seed line 6121)
+constexpr double kLFt = 527.8;     // ship length, ft (seed lines 78, 309)
+constexpr double kLuc = 20.84765;  // L/u1, s (every program, e.g. seed line 6121)
 
 std::string Fmt(double v, int prec = 6) {
   std::ostringstream os;
@@ -59,7 +59,8 @@ void Set(Row& r, const std::string& measured, const std::string& tol, bool pass,
 
 // V10: reference-ship total yaw change for 5 deg rudder held for 35 <= T < 36.
 void V10(Context& c, Row& r) {
-  const Run& run = c.RunScenario("configs/uhrin1976/reference_turn.yaml", {"time.t_end_T=90"}, "reference_turn_long");
+  const Run& run =
+      c.RunScenario("configs/uhrin1976/reference_turn.yaml", {"time.t_end_T=90"}, "reference_turn_long");
   auto psi = run.Col("A.psi_deg");
   const double change = psi.back() - psi.front();
   r.value = std::fabs(change);
@@ -67,10 +68,12 @@ void V10(Context& c, Row& r) {
   // The listed linear coefficients give 2.4371 (DC gain r'/delta) x 5 deg x 1 T = 12.19 deg;
   // the thesis text says 15 deg. Tolerance +-1.5 deg (10 %) on the thesis value: the
   // model cannot reach 15 deg with the printed coefficients, so this row deviates.
-  Set(r, Fmt(std::fabs(change), 5) + " deg (heading " + Fmt(change, 5) + " deg: positive rudder turns to port)",
+  Set(r,
+      Fmt(std::fabs(change), 5) + " deg (heading " + Fmt(change, 5) + " deg: positive rudder turns to port)",
       "+-1.5 deg (10 %)", std::fabs(std::fabs(change) - 15.0) <= 1.5,
       "The linear Mariner of Table II-3 gives DC gain r'/delta = -2.4371, so 5 deg for 1 T turns "
-      "the ship by 2.4371*5*1 = 12.19 deg; measured drift over the last T: " + Fmt(drift, 3) +
+      "the ship by 2.4371*5*1 = 12.19 deg; measured drift over the last T: " +
+          Fmt(drift, 3) +
           " deg. The thesis's 15 deg (seed line 906) is not reachable with its printed coefficients; "
           "the text value or the coefficients differ (digest 9.1 item 7).");
 }
@@ -98,7 +101,6 @@ void V19(Context& c, Row& r) {
       "for any WFMA (seed lines 581, 6916).");
 }
 
-
 // V23: speed perturbation through the XDELR = 0.00005 path (seed line 1681).
 void V23(Context& c, Row& r) {
   const Run& run = c.RunScenario("configs/uhrin1976/wave_surge_xdelta.yaml");
@@ -113,7 +115,8 @@ void V23(Context& c, Row& r) {
   for (double x : u) dev = std::max(dev, std::fabs(x - 1.0));
   Set(r, Fmt(bound_kt, 5) + " kt (quasi-static bound); simulated max " + Fmt(dev * 15.0, 3) + " kt",
       "+-0.0005 kt on the bound (the thesis rounds to 0.0355)", std::fabs(bound_kt - 0.0355) <= 0.0005,
-      "Bound (KC1/B33)*WFMA*15 kt with KC1 = Xdelta = 0.00005 (hull_set), B33 = -Xu = 0.0012, WFMA = 0.05685; "
+      "Bound (KC1/B33)*WFMA*15 kt with KC1 = Xdelta = 0.00005 (hull_set), B33 = -Xu = 0.0012, WFMA = "
+      "0.05685; "
       "the simulated oscillating surge deviation is much smaller because the surge time constant "
       "(A33/B33 = 7.1 T) filters the wave.");
 }
@@ -124,16 +127,18 @@ void V39(Context& c, Row& r) {
   r.measured_value = "0.834 s (DELT = 0.04 T); guidance period_T is a parameter";
   r.tolerance = "-";
   r.status = "deviates";
-  r.note = "AMBIGUOUS: the text's 0.11 s (seed line 1738) matches neither DELT = 0.834 s nor a quarter "
-           "step (0.21 s); the scenarios use DELT and expose the controller period (period_T).";
+  r.note =
+      "AMBIGUOUS: the text's 0.11 s (seed line 1738) matches neither DELT = 0.834 s nor a quarter "
+      "step (0.21 s); the scenarios use DELT and expose the controller period (period_T).";
 }
 
 // V40: the integration step, 0.04 T.
 void V40(Context& c, Row& r) {
   const Run& run = c.RunScenario("configs/uhrin1976/reference_turn.yaml");
   const double dt_s = run.scenario->integrator().dt_T * run.scenario->time_scale_s();
-  Set(r, Fmt(dt_s, 5) + " s (" + Fmt(run.scenario->integrator().dt_T, 4) + " T)", "+-0.05 s (the text rounds to 0.8 s)",
-      std::fabs(dt_s - 0.8) <= 0.05, "dt_T = 0.04 with LUC = 20.84765 s is 0.834 s (seed lines 1460, 6550).");
+  Set(r, Fmt(dt_s, 5) + " s (" + Fmt(run.scenario->integrator().dt_T, 4) + " T)",
+      "+-0.05 s (the text rounds to 0.8 s)", std::fabs(dt_s - 0.8) <= 0.05,
+      "dt_T = 0.04 with LUC = 20.84765 s is 0.834 s (seed lines 1460, 6550).");
 }
 
 // V41: FAMIC worst-case speed factor at CDOT2 = 1.5.
@@ -149,7 +154,8 @@ void V41(Context& c, Row& r) {
   const double ratio = worst->Calc(0, a, b).Yb / none->Calc(0, a, b).Yb;
   r.value = ratio;
   Set(r, "x" + Fmt(ratio, 6), "+-1e-9", std::fabs(ratio - 2.25) < 1e-9,
-      "Ratio of FAMIC's lateral force on the control ship with SPDP2 = CDOT2^2 to that without, at CDOT2 = 1.5.");
+      "Ratio of FAMIC's lateral force on the control ship with SPDP2 = CDOT2^2 to that without, at CDOT2 = "
+      "1.5.");
 }
 
 // V45: RKLDEQ sample problem.
@@ -201,41 +207,45 @@ void V47(Context& c, Row& r) {
       ++n;
       max_angle = std::max(max_angle, MaxAbs(d));
       for (std::size_t i = 1; i < d.size(); ++i)
-        max_rate = std::max(max_rate, std::fabs(d[i] - d[i - 1]) / ((T[i] - T[i - 1]) * run->scenario->time_scale_s()));
+        max_rate = std::max(max_rate,
+                            std::fabs(d[i] - d[i - 1]) / ((T[i] - T[i - 1]) * run->scenario->time_scale_s()));
     }
   }
   // Rate tolerance 1e-6 deg/s: the servo's rate is exactly Kg * 7 deg = 2 deg/s when saturated.
   r.value = max_rate;
   r.extra = {{"max_angle_deg", max_angle}, {"rudders", n}};
-  Set(r, "max |delta| " + Fmt(max_angle, 6) + " deg, max rate " + Fmt(max_rate, 7) + " deg/s over " +
-             std::to_string(n) + " servo-driven rudders",
+  Set(r,
+      "max |delta| " + Fmt(max_angle, 6) + " deg, max rate " + Fmt(max_rate, 7) + " deg/s over " +
+          std::to_string(n) + " servo-driven rudders",
       "<= 30 deg, <= 2 deg/s (+1e-6)", max_angle <= 30.0 + 1e-9 && max_rate <= 2.0 + 1e-6,
       "Measured on the recorded rudder angle of every rudder_servo in the runs of this reproduction.");
 }
-
-
 
 // ---------------------------------------------------------------------------------------
 // Optimisation targets (Tables III-1, III-2, III-4, III-5; BOXPLX).
 
 void V01(Context& c, Row& r) {
-  auto L = optimize::LoadSpec((fs::path(c.source_dir()) / "configs/optimize/fea_approach.yaml").string(), c.host());
+  auto L = optimize::LoadSpec((fs::path(c.source_dir()) / "configs/optimize/fea_approach.yaml").string(),
+                              c.host());
   const double bu[] = {2.0, 20.0, 50.0, 10.0}, bl[] = {0.1, 0.1, 1.0, 0.01}, xs[] = {1.0, 1.0, 10.0, 1.0};
   bool ok = L.spec.params.size() == 4;
   std::string m;
   for (std::size_t i = 0; ok && i < 4; ++i) {
     const auto& p = L.spec.params[i];
     ok = p.upper == bu[i] && p.lower == bl[i] && p.start == xs[i];
-    m += (m.empty() ? "" : "; ") + p.name + " [" + Fmt(p.lower) + ", " + Fmt(p.upper) + "] from " + Fmt(p.start);
+    m += (m.empty() ? "" : "; ") + p.name + " [" + Fmt(p.lower) + ", " + Fmt(p.upper) + "] from " +
+         Fmt(p.start);
   }
   r.value = ok ? 1 : 0;
-  Set(r, m, "exact", ok, "configs/optimize/fea_approach.yaml reproduces the MINIBXPX deck of Table III-1 (seed 852-859).");
+  Set(r, m, "exact", ok,
+      "configs/optimize/fea_approach.yaml reproduces the MINIBXPX deck of Table III-1 (seed 852-859).");
 }
 
 std::string Gains(const std::vector<double>& x) {
   std::string m;
   const char* n[] = {"RSENS", "WTSENS", "RGN", "VFBG"};
-  for (std::size_t i = 0; i < x.size() && i < 4; ++i) m += (i ? "; " : "") + std::string(n[i]) + "=" + Fmt(x[i], 6);
+  for (std::size_t i = 0; i < x.size() && i < 4; ++i)
+    m += (i ? "; " : "") + std::string(n[i]) + "=" + Fmt(x[i], 6);
   return m;
 }
 
@@ -244,13 +254,18 @@ double CostAt(Context& c, const std::string& file, const std::vector<double>& x)
 
 void V02(Context& c, Row& r) {
   const OptRun& o = c.Optimize("configs/optimize/fea_approach.yaml");
-  const double published = CostAt(c, "configs/optimize/fea_approach.yaml", {1.86642, 2.3869, 23.4185, 4.35162});
+  const double published =
+      CostAt(c, "configs/optimize/fea_approach.yaml", {1.86642, 2.3869, 23.4185, 4.35162});
   r.value = o.result.f;
-  Set(r, Gains(o.result.x) + " (cost " + Fmt(o.result.f, 6) + ", " + std::to_string(o.result.evaluations) +
-             " evaluations, IER " + std::to_string(o.result.code) + ")",
-      "cost <= the cost at the published gains (" + Fmt(published, 6) + ")", o.result.f <= published * (1 + 1e-9),
-      "BOXPLX (box_complex, R = 2.0 -> 1/3, NTA = 400) on FEA. Optimiser outcomes depend on the random stream "
-      "and on the lost EP/KV values, so the criterion is the thesis's own: any result no worse than Table III-1's.");
+  Set(r,
+      Gains(o.result.x) + " (cost " + Fmt(o.result.f, 6) + ", " + std::to_string(o.result.evaluations) +
+          " evaluations, IER " + std::to_string(o.result.code) + ")",
+      "cost <= the cost at the published gains (" + Fmt(published, 6) + ")",
+      o.result.f <= published * (1 + 1e-9),
+      "BOXPLX (box_complex, R = 2.0 -> 1/3, NTA = 400) on FEA. Optimiser outcomes depend on the random "
+      "stream "
+      "and on the lost EP/KV values, so the criterion is the thesis's own: any result no worse than Table "
+      "III-1's.");
 }
 
 void V03(Context& c, Row& r) {
@@ -267,9 +282,11 @@ void V04(Context& c, Row& r) {
   const OptRun& o = c.Optimize("configs/optimize/feb_turn.yaml");
   const double published = CostAt(c, "configs/optimize/feb_turn.yaml", {1.99765, 0.7357, 49.9776, 0.084028});
   r.value = o.result.f;
-  Set(r, Gains(o.result.x) + " (cost " + Fmt(o.result.f, 6) + ", " + std::to_string(o.result.evaluations) +
-             " evaluations)",
-      "cost <= the cost at the published gains (" + Fmt(published, 6) + ")", o.result.f <= published * (1 + 1e-9),
+  Set(r,
+      Gains(o.result.x) + " (cost " + Fmt(o.result.f, 6) + ", " + std::to_string(o.result.evaluations) +
+          " evaluations)",
+      "cost <= the cost at the published gains (" + Fmt(published, 6) + ")",
+      o.result.f <= published * (1 + 1e-9),
       "BOXPLX on FEB. RSENS and RGN end near their upper bounds 2.0 and 50.0, as in Table III-2.");
 }
 
@@ -277,9 +294,11 @@ void V05(Context& c, Row& r) {
   const double f = CostAt(c, "configs/optimize/feb_turn.yaml", {1.99765, 0.7357, 49.9776, 0.084028});
   r.value = f;
   Set(r, Fmt(f, 6), "+-15 %", std::fabs(f / 0.009145 - 1) <= 0.15,
-      "FEB's IAE at the Table III-2 gains. Not reproduced (x" + Fmt(f / 0.009145, 3) + "): the IAE is dominated by "
-      "a steady lateral bias of 0.0005-0.0008 L set by the near-alongside yaw moment, whose SLOPES cells are all "
-      "reconstructed (calibration digest section 4: 0.0140 with the same options).");
+      "FEB's IAE at the Table III-2 gains. Not reproduced (x" + Fmt(f / 0.009145, 3) +
+          "): the IAE is dominated by "
+          "a steady lateral bias of 0.0005-0.0008 L set by the near-alongside yaw moment, whose SLOPES cells "
+          "are all "
+          "reconstructed (calibration digest section 4: 0.0140 with the same options).");
 }
 
 // V32/V33: switching factor SW per (SPD01, SPD02), by a golden-section search over SW on FEC.
@@ -290,7 +309,8 @@ double FecCost(Context& c, optimize::Spec spec, double spd01, double spd02, doub
       f, {"vessels[0].initial.u=" + Fmt(spd01, 10), "vessels[0].actuators[0].speed=" + Fmt(spd01, 10),
           "vessels[1].initial.u=" + Fmt(spd02, 10), "vessels[1].commands.speed=" + Fmt(spd02, 10),
           "vessels[1].actuators[0].base_speed=" + Fmt(spd01, 10), "guidance[0].SPD01=" + Fmt(spd01, 10),
-          "guidance[0].SPD02=" + Fmt(spd02, 10), "guidance[0].SW=" + Fmt(sw, 12), "time.t_end_T=" + Fmt(t_end, 6)});
+          "guidance[0].SPD02=" + Fmt(spd02, 10), "guidance[0].SW=" + Fmt(sw, 12),
+          "time.t_end_T=" + Fmt(t_end, 6)});
   return optimize::CostOfColumns(spec, run.rec.columns(), run.rec.rows());
 }
 
@@ -301,16 +321,25 @@ double BestSw(Context& c, const optimize::Spec& spec, double spd01, double spd02
   double f1 = FecCost(c, spec, spd01, spd02, x1, t_end), f2 = FecCost(c, spec, spd01, spd02, x2, t_end);
   for (int it = 0; it < 22; ++it) {
     if (f1 <= f2) {
-      b = x2; x2 = x1; f2 = f1; x1 = b - g * (b - a); f1 = FecCost(c, spec, spd01, spd02, x1, t_end);
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - g * (b - a);
+      f1 = FecCost(c, spec, spd01, spd02, x1, t_end);
     } else {
-      a = x1; x1 = x2; f1 = f2; x2 = a + g * (b - a); f2 = FecCost(c, spec, spd01, spd02, x2, t_end);
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + g * (b - a);
+      f2 = FecCost(c, spec, spd01, spd02, x2, t_end);
     }
   }
   return 0.5 * (a + b);
 }
 
 void V32(Context& c, Row& r) {
-  auto L = optimize::LoadSpec((fs::path(c.source_dir()) / "configs/optimize/fec_speed.yaml").string(), c.host());
+  auto L =
+      optimize::LoadSpec((fs::path(c.source_dir()) / "configs/optimize/fec_speed.yaml").string(), c.host());
   const double thesis[] = {.545, .585, .626, .683, .729, .763, .7936, .82, .85, .865};
   std::string m;
   double worst = 0;
@@ -322,15 +351,18 @@ void V32(Context& c, Row& r) {
     m += (m.empty() ? "" : " ") + Fmt(sw, 3);
   }
   r.value = worst;
-  Set(r, "SW for SPD02 1.1..2.0: " + m + " (max |diff| " + Fmt(worst, 3) + ")", "+-0.03 per point", worst <= 0.03,
-      "Golden-section search of SW over [0.3, 1.0] on the FEC cost (ITAE of ADX, SPD01 = 1.0). The FEC listing is "
+  Set(r, "SW for SPD02 1.1..2.0: " + m + " (max |diff| " + Fmt(worst, 3) + ")", "+-0.03 per point",
+      worst <= 0.03,
+      "Golden-section search of SW over [0.3, 1.0] on the FEC cost (ITAE of ADX, SPD01 = 1.0). The FEC "
+      "listing is "
       "mostly lost: its engine delay (KD), its position integration and the SW search box are RECONSTRUCTED "
       "(configs/uhrin1976/fec_speed_1p5.yaml), which moves the optimum of this flat cost; BOXPLX on one "
       "variable has only 2 vertices and stalls, hence the 1-D search.");
 }
 
 void V33(Context& c, Row& r) {
-  auto L = optimize::LoadSpec((fs::path(c.source_dir()) / "configs/optimize/fec_speed.yaml").string(), c.host());
+  auto L =
+      optimize::LoadSpec((fs::path(c.source_dir()) / "configs/optimize/fec_speed.yaml").string(), c.host());
   const double pts[3][2] = {{1.5, 1.1}, {1.5, 1.2}, {1.6, 1.2}};  // (SPD02, SPD01)
   std::string m;
   double worst = 0;
@@ -338,8 +370,8 @@ void V33(Context& c, Row& r) {
     const double sw = BestSw(c, L.spec, p[1], p[0], 10.0);
     const double same = BestSw(c, L.spec, 1.0, 1.0 + (p[0] - p[1]), 10.0);
     worst = std::max(worst, std::fabs(sw - same));
-    m += (m.empty() ? "" : "; ") + std::string("(") + Fmt(p[0], 2) + ", " + Fmt(p[1], 2) + "): " + Fmt(sw, 4) +
-         " vs " + Fmt(same, 4) + " at SPD01 = 1";
+    m += (m.empty() ? "" : "; ") + std::string("(") + Fmt(p[0], 2) + ", " + Fmt(p[1], 2) +
+         "): " + Fmt(sw, 4) + " vs " + Fmt(same, 4) + " at SPD01 = 1";
   }
   r.value = worst;
   Set(r, m, "+-0.02 between equal speed differences", worst <= 0.02,
@@ -362,7 +394,8 @@ void V34(Context& c, Row& r) {
   }
   r.value = worst;
   Set(r, m, "SSE within 0.1 % (5 printed digits)", worst <= 1e-3,
-      "Least squares of the Table III-4 SW column on dS, orders 1-5 (helmsman fit switching-curve reproduces every "
+      "Least squares of the Table III-4 SW column on dS, orders 1-5 (helmsman fit switching-curve reproduces "
+      "every "
       "coefficient; the printed constants are rounded to 3 decimals).");
 }
 
@@ -372,11 +405,15 @@ void V35(Context& c, Row& r) {
   const double y[] = {.545, .585, .626, .683, .729, .763, .7936, .82, .85, .865};
   std::vector<double> xs(x, x + 10), ys(y, y + 10);
   double e[6];
-  for (int order = 1; order <= 5; ++order) e[order] = std::sqrt(fit::FitPolynomial(xs, ys, order).sse / 10) * kLFt;
+  for (int order = 1; order <= 5; ++order)
+    e[order] = std::sqrt(fit::FitPolynomial(xs, ys, order).sse / 10) * kLFt;
   r.value = e[1];
-  const bool ok = std::fabs(e[1] - 8.0) <= 0.05 && std::fabs(e[2] - 2.848) <= 0.005 && std::fabs(e[5] - 1.35) <= 0.005;
-  Set(r, "1st " + Fmt(e[1], 4) + " ft, 2nd " + Fmt(e[2], 4) + " ft, 5th " + Fmt(e[5], 4) + " ft", "to the printed digits",
-      ok, "Average error = RMS deviation sqrt(SSE/10) x 527.8 ft. The seconds quoted beside them (1.07/0.38/0.180 s) "
+  const bool ok =
+      std::fabs(e[1] - 8.0) <= 0.05 && std::fabs(e[2] - 2.848) <= 0.005 && std::fabs(e[5] - 1.35) <= 0.005;
+  Set(r, "1st " + Fmt(e[1], 4) + " ft, 2nd " + Fmt(e[2], 4) + " ft, 5th " + Fmt(e[5], 4) + " ft",
+      "to the printed digits", ok,
+      "Average error = RMS deviation sqrt(SSE/10) x 527.8 ft. The seconds quoted beside them "
+      "(1.07/0.38/0.180 s) "
       "imply 7.48 ft/s, which is unexplained.");
 }
 
@@ -394,18 +431,23 @@ void V37(Context& c, Row& r) {
   const OptRun& a = c.Optimize("configs/optimize/fea_approach.yaml");
   const OptRun& b = c.Optimize("configs/optimize/feb_turn.yaml");
   r.value = a.wall_s;
-  r.measured_value = "FEA: " + Fmt(a.wall_s, 3) + " s for " + std::to_string(a.result.evaluations) + " evaluations (" +
-                     std::to_string(a.result.trials) + " trials); FEB: " + Fmt(b.wall_s, 3) + " s for " +
-                     std::to_string(b.result.evaluations) + " evaluations";
+  r.measured_value = "FEA: " + Fmt(a.wall_s, 3) + " s for " + std::to_string(a.result.evaluations) +
+                     " evaluations (" + std::to_string(a.result.trials) +
+                     " trials); FEB: " + Fmt(b.wall_s, 3) + " s for " + std::to_string(b.result.evaluations) +
+                     " evaluations";
   r.tolerance = "-";
   r.status = "pass";
-  r.note = "Historical cost on the IBM 360/67: 2.5-3 h per 400 iterations (seed 810). Measured here on this machine, "
-           "inside the parallel reproduction (one thread per optimisation, beside the other targets); the benchmark "
-           "is build/bin/bench_optimize.";
+  r.note =
+      "Historical cost on the IBM 360/67: 2.5-3 h per 400 iterations (seed 810). Measured here on this "
+      "machine, "
+      "inside the parallel reproduction (one thread per optimisation, beside the other targets); the "
+      "benchmark "
+      "is build/bin/bench_optimize.";
 }
 
 void V38(Context& c, Row& r) {
-  auto L = optimize::LoadSpec((fs::path(c.source_dir()) / "configs/optimize/fec_speed.yaml").string(), c.host());
+  auto L =
+      optimize::LoadSpec((fs::path(c.source_dir()) / "configs/optimize/fec_speed.yaml").string(), c.host());
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < 25; ++i) FecCost(c, L.spec, 1.0, 1.1, 0.5 + 0.01 * i, 10.0);
   const double per = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 25;
@@ -419,7 +461,8 @@ void V38(Context& c, Row& r) {
 void V44(Context& c, Row& r) {
   // Box (1965) problem B (seed 2004-2061): maximise f = x1^2 x2^3 ... as the listing's example:
   // FE = -((9 - (x1 - 3)^2) x2^3)/(27 sqrt 3), 0 <= x1, 0 <= x2 <= x1/sqrt3, x1 + sqrt3 x2 <= 6.
-  ConfigNode n = ConfigNode::LoadString("type: box_complex\nR: 0.6923076923\nNTA: 5000\nEP: 1.0e-5\nKV: 5\n", "V44");
+  ConfigNode n =
+      ConfigNode::LoadString("type: box_complex\nR: 0.6923076923\nNTA: 5000\nEP: 1.0e-5\nKV: 5\n", "V44");
   n.Require<std::string>("type");
   auto opt = c.host().registry().Get<Optimizer>("box_complex", n.Child("type"))(n, BuildContext{});
   OptimProblem p;
@@ -433,13 +476,17 @@ void V44(Context& c, Row& r) {
     for (std::size_t i = 0; i < x.size(); ++i)
       f[i] = -((9 - (x[i][0] - 3) * (x[i][0] - 3)) * x[i][1] * x[i][1] * x[i][1]) / (27 * s3);
   };
-  p.feasible = [&](const std::vector<double>& x) { return x[1] <= x[0] / s3 + 1e-15 && x[0] + s3 * x[1] <= 6.0; };
+  p.feasible = [&](const std::vector<double>& x) {
+    return x[1] <= x[0] / s3 + 1e-15 && x[0] + s3 * x[1] <= 6.0;
+  };
   auto res = opt->Minimize(p);
   r.value = res.f;
-  Set(r, "FE = " + Fmt(res.f, 8) + " at (" + Fmt(res.x[0], 7) + ", " + Fmt(res.x[1], 7) + "), IER " +
-             std::to_string(res.code) + ", " + std::to_string(res.evaluations) + " evaluations",
+  Set(r,
+      "FE = " + Fmt(res.f, 8) + " at (" + Fmt(res.x[0], 7) + ", " + Fmt(res.x[1], 7) + "), IER " +
+          std::to_string(res.code) + ", " + std::to_string(res.evaluations) + " evaluations",
       "|FE + 1| < 1e-4", std::fabs(res.f + 1) < 1e-4 && res.code == 0,
-      "box_complex on Box's problem B with XS = (1, 0.5), bounds [0, 6]^2, 2 implicit constraints, R = 9/13.");
+      "box_complex on Box's problem B with XS = (1, 0.5), bounds [0, 6]^2, 2 implicit constraints, R = "
+      "9/13.");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -479,8 +526,9 @@ double Overshoot(const Run& r, double dd, double t_max) {
 void Relative(Row& r, double measured_ft, double thesis_ft, const std::string& note, double tol = kTol) {
   r.value = measured_ft;
   const double rel = measured_ft / thesis_ft - 1.0;
-  Set(r, Fmt(measured_ft, 4) + " ft (" + Fmt(measured_ft / kLFt, 4) + " L; " + (rel >= 0 ? "+" : "") +
-             Fmt(100 * rel, 3) + " %)",
+  Set(r,
+      Fmt(measured_ft, 4) + " ft (" + Fmt(measured_ft / kLFt, 4) + " L; " + (rel >= 0 ? "+" : "") +
+          Fmt(100 * rel, 3) + " %)",
       "+-" + Fmt(100 * tol, 3) + " % (SLOPES reconstruction)", std::fabs(rel) <= tol, note);
 }
 
@@ -526,11 +574,14 @@ double SettlingTime(const Run& run) {
 
 void V11(Context& c, Row& r) {
   const Run& with = c.RunScenario(std::string(kDsl) + "program06_swtch.yaml");
-  const Run& without = c.RunScenario(std::string(kDsl) + "program06_swtch.yaml",
-                                     {"guidance[0].gains.settling.RSENS=1.86642"}, "program06_no_settling_gain");
+  const Run& without =
+      c.RunScenario(std::string(kDsl) + "program06_swtch.yaml", {"guidance[0].gains.settling.RSENS=1.86642"},
+                    "program06_no_settling_gain");
   const double a = SettlingTime(with), b = SettlingTime(without);
   r.value = a / b;
-  Set(r, "settling " + Fmt(a, 4) + " T with RSENS = 4.0 vs " + Fmt(b, 4) + " T without (ratio " + Fmt(a / b, 3) + ")",
+  Set(r,
+      "settling " + Fmt(a, 4) + " T with RSENS = 4.0 vs " + Fmt(b, 4) + " T without (ratio " + Fmt(a / b, 3) +
+          ")",
       "ratio <= 0.75 (the thesis says about 1/2)", a / b <= 0.75,
       "Program #6: time from the first |AMDY| < 0.05 to the last |AMDY| >= 0.005 before the turn; "
       "'without' runs the settling set with the approach RSENS.");
@@ -553,11 +604,14 @@ void V12(Context& c, Row& r) {
   }
   r.value = bad;
   r.extra = {{"fired", fired}, {"turn_steps", turn}};
-  Set(r, std::to_string(fired) + " of " + std::to_string(turn) + " turn-set steps used VFBG = 1.0; " +
-             std::to_string(bad) + " steps disagree with the rule",
+  Set(r,
+      std::to_string(fired) + " of " + std::to_string(turn) + " turn-set steps used VFBG = 1.0; " +
+          std::to_string(bad) + " steps disagree with the rule",
       "0 disagreements", bad == 0,
-      "Program #6: with the turn set active, VFBG = 1.0 exactly when |BDOT2D| > 2.0 deg per T and N < 150 (SWTCH); "
-      "the threshold is in code units (deg per nondimensional T), not the prose's deg/s. Unit tests of SWTCHF's "
+      "Program #6: with the turn set active, VFBG = 1.0 exactly when |BDOT2D| > 2.0 deg per T and N < 150 "
+      "(SWTCH); "
+      "the threshold is in code units (deg per nondimensional T), not the prose's deg/s. Unit tests of "
+      "SWTCHF's "
       "N <= 150 ordering are in plugins/guidance_ras_heading/test.");
 }
 
@@ -568,13 +622,15 @@ void V13(Context& c, Row& r) {
   bool ok = true;
   double worst = 0;
   for (int i = 0; i < 6; ++i) {
-    const Run& run = c.RunScenario(std::string(kDsl) + "program06_table_III_3_run" + std::to_string(i + 1) + ".yaml");
+    const Run& run =
+        c.RunScenario(std::string(kDsl) + "program06_table_III_3_run" + std::to_string(i + 1) + ".yaml");
     const double target = side[i] ? dd[i] : -dd[i];
     const double e = MaxDev(Window(run, "rel.A.B.ADY", 30.0, 35.0), target);
     const bool warn = !run.result.events.empty();
     worst = std::max(worst, e);
     ok = ok && e < 0.005 && !warn;
-    m += (m.empty() ? "" : "; ") + std::string("run ") + std::to_string(i + 1) + " " + Fmt(e, 3) + " L" + (warn ? " (collision warning)" : "");
+    m += (m.empty() ? "" : "; ") + std::string("run ") + std::to_string(i + 1) + " " + Fmt(e, 3) + " L" +
+         (warn ? " (collision warning)" : "");
   }
   r.value = worst;
   Set(r, "max |ADY - (+-DD)| over T 30-35: " + m, "< 0.005 L on the intended side, no collision warning", ok,
@@ -616,7 +672,9 @@ void V16(Context& c, Row& r) {
   const double b = MaxDev(Window(approach, "rel.A.B.ADY", 20.0, 30.0), 0.2);
   r.value = a;
   r.extra = {{"scheduled", b}};
-  Set(r, "max |ADY - DD| over T 20-30: " + Fmt(a, 3) + " L with the turn gains vs " + Fmt(b, 3) + " L with SWTCH",
+  Set(r,
+      "max |ADY - DD| over T 20-30: " + Fmt(a, 3) + " L with the turn gains vs " + Fmt(b, 3) +
+          " L with SWTCH",
       "turn-gain error > 0.005 L and > 3x the scheduled one", a > 0.005 && a > 3 * b,
       "Approach with the Table III-2 gains only (Fig. III-22): no reasonable steady state before the turn.");
 }
@@ -625,7 +683,8 @@ void V17(Context& c, Row& r) {
   const Run& run = c.RunScenario(std::string(kDsl) + "program07_waves.yaml", {}, "", true);
   Relative(r, MaxDev(Window(run, "rel.A.B.ADY", 30.0, 45.0), 0.2) * kLFt, 1.95,
            "Program #7 (WL 1.0, WD -15, WFMA 0.05685): max |ADY - DD| over T 30-45. The wave model's random "
-           "term is a substitute (RANDU + 12-uniform sum for DSL NORMAL), and the waves are crude.", 0.25);
+           "term is a substitute (RANDU + 12-uniform sum for DSL NORMAL), and the waves are crude.",
+           0.25);
   r.tolerance = "+-25 % (SLOPES reconstruction and the substitute random term)";
 }
 
@@ -637,8 +696,10 @@ void V18(Context& c, Row& r) {
   const double turn_base = MaxDev(Window(base, "rel.A.B.ADY", 35.0, 45.0), 0.2) * kLFt;
   r.value = turn;
   r.extra = {{"pre_turn_L", pre}, {"turn_base_ft", turn_base}};
-  Set(r, "WL 1.5: no steady state before the turn (max |ADY - DD| " + Fmt(pre, 3) + " L over T 30-35); turn excursion " +
-             Fmt(turn, 4) + " ft vs " + Fmt(turn_base, 3) + " ft at WL 1.0",
+  Set(r,
+      "WL 1.5: no steady state before the turn (max |ADY - DD| " + Fmt(pre, 3) +
+          " L over T 30-35); turn excursion " + Fmt(turn, 4) + " ft vs " + Fmt(turn_base, 3) +
+          " ft at WL 1.0",
       "pre-turn error > 0.005 L and turn excursion > 5x the WL 1.0 run", pre > 0.005 && turn > 5 * turn_base,
       "Program #7 with WL = 1.5 L, WFMA 0.05685 (Fig. III-65).");
 }
@@ -652,8 +713,9 @@ void V20(Context& c, Row& r) {
 
 void V21(Context& c, Row& r) {
   const Run& run = c.RunScenario(std::string(kDsl) + "program10_final.yaml", {}, "", true);
-  Relative(r, MaxAbs(Window(run, "rel.A.B.ADX", 35.0, 45.0)) * kLFt, 9.5,
-           "Program #10 (waves with WX after the speed integrator, XOFS = 0): max |ADX - XOFS| over T 35-45.");
+  Relative(
+      r, MaxAbs(Window(run, "rel.A.B.ADX", 35.0, 45.0)) * kLFt, 9.5,
+      "Program #10 (waves with WX after the speed integrator, XOFS = 0): max |ADX - XOFS| over T 35-45.");
 }
 
 void V22(Context& c, Row& r) {
@@ -662,32 +724,39 @@ void V22(Context& c, Row& r) {
   const double wx = MaxAbs(run.Col("B.waves_uhrin1976.WX"));
   const double bound = 1.0 * wf * 15.0;  // |KS2| * max WF * 15 kt
   r.value = bound;
-  Set(r, Fmt(bound, 6) + " kt (|KS2| max WF x 15); max |KS2 WX| x 15 = " + Fmt(wx * 15.0, 4) + " kt", "+-1e-5 kt",
-      std::fabs(bound - 0.85275) <= 1e-5,
-      "The thesis's 0.85275 kt is |KS2| WFMA 15 kt, the fundamental's amplitude in head seas. At WD = -15 deg the "
-      "surge component is WF cos(EWD) and the second harmonic and random term add to it, hence the second number.");
+  Set(r, Fmt(bound, 6) + " kt (|KS2| max WF x 15); max |KS2 WX| x 15 = " + Fmt(wx * 15.0, 4) + " kt",
+      "+-1e-5 kt", std::fabs(bound - 0.85275) <= 1e-5,
+      "The thesis's 0.85275 kt is |KS2| WFMA 15 kt, the fundamental's amplitude in head seas. At WD = -15 "
+      "deg the "
+      "surge component is WF cos(EWD) and the second harmonic and random term add to it, hence the second "
+      "number.");
 }
-
 
 // V24-V26: steady longitudinal bias when the reference ship runs at 1 + e but the law assumes SPD01 = 1.
 void Bias(Context& c, Row& r, double e, double thesis_ft) {
-  const Run& run = c.RunScenario(std::string(kDsl) + "program08_speed_control.yaml",
-                                 {"vessels[0].actuators[1].speed=" + Fmt(1.0 + e, 10), "time.t_end_T=34",
-                                  "events=[]"},
-                                 "program08_reference_speed_error_" + Fmt(e, 3));
+  const Run& run =
+      c.RunScenario(std::string(kDsl) + "program08_speed_control.yaml",
+                    {"vessels[0].actuators[1].speed=" + Fmt(1.0 + e, 10), "time.t_end_T=34", "events=[]"},
+                    "program08_reference_speed_error_" + Fmt(e, 3));
   auto adx = Window(run, "rel.A.B.ADX", 30.0, 34.0);
   double mean = 0;
   for (double x : adx) mean += x;
   mean /= adx.size();
   const double analytic = -e / 0.5;  // SPD01 - ADX dS = 1 + e, dS = 0.5
   r.value = mean;
-  Set(r, Fmt(mean, 5) + " L = " + Fmt(std::fabs(mean) * kLFt, 4) + " ft astern (linear-law analysis " +
-             Fmt(analytic, 4) + " L = " + Fmt(std::fabs(analytic) * kLFt, 4) + " ft)",
-      "measured vs analytic +-2 %", std::fabs(mean / analytic - 1) <= 0.02 && std::fabs(std::fabs(mean) * kLFt - thesis_ft) <= 0.15 * thesis_ft,
-      "Program #8 with the reference ship at 1 + " + Fmt(e, 3) + " while SPDREC assumes SPD01 = 1.0: steady "
-      "ADX over T 30-34. The linear law settles where SPD01 - ADX dS = 1 + e, i.e. ADX = -e/dS. The thesis's "
-      "numbers are internally inconsistent (84.48 ft is 0.16 L, not its stated 0.1 L; its knot conversions "
-      "do not match e) and are not proportional to e; our value follows the law exactly.");
+  Set(r,
+      Fmt(mean, 5) + " L = " + Fmt(std::fabs(mean) * kLFt, 4) + " ft astern (linear-law analysis " +
+          Fmt(analytic, 4) + " L = " + Fmt(std::fabs(analytic) * kLFt, 4) + " ft)",
+      "measured vs analytic +-2 %",
+      std::fabs(mean / analytic - 1) <= 0.02 &&
+          std::fabs(std::fabs(mean) * kLFt - thesis_ft) <= 0.15 * thesis_ft,
+      "Program #8 with the reference ship at 1 + " + Fmt(e, 3) +
+          " while SPDREC assumes SPD01 = 1.0: steady "
+          "ADX over T 30-34. The linear law settles where SPD01 - ADX dS = 1 + e, i.e. ADX = -e/dS. The "
+          "thesis's "
+          "numbers are internally inconsistent (84.48 ft is 0.16 L, not its stated 0.1 L; its knot "
+          "conversions "
+          "do not match e) and are not proportional to e; our value follows the law exactly.");
 }
 void V24(Context& c, Row& r) { Bias(c, r, 0.1, 84.48); }
 void V25(Context& c, Row& r) { Bias(c, r, 0.02, 16.0); }
@@ -720,8 +789,9 @@ void V29(Context& c, Row& r) {
   const double xb = MaxDev(Window(b, "rel.A.B.ADX", 35.0, 45.0), 0.1) * kLFt;
   const double xc = MaxDev(Window(cc, "rel.A.B.ADX", 35.0, 45.0), -0.1) * kLFt;
   r.value = ec / eb;
-  Set(r, "lateral: astern " + Fmt(ec, 3) + " ft vs ahead " + Fmt(eb, 3) + " ft; longitudinal: astern " + Fmt(xc, 3) +
-             " ft vs ahead " + Fmt(xb, 3) + " ft",
+  Set(r,
+      "lateral: astern " + Fmt(ec, 3) + " ft vs ahead " + Fmt(eb, 3) + " ft; longitudinal: astern " +
+          Fmt(xc, 3) + " ft vs ahead " + Fmt(xb, 3) + " ft",
       "astern > ahead laterally; longitudinal within 30 %", ec > eb && std::fabs(xc / xb - 1) <= 0.3,
       "Program #9 runs C (XOFSD -0.1) and B (+0.1), turn phase T 35-45. Both stations lie in reconstructed "
       "SLOPES cells (W rows 9-16 are entirely rebuilt from FAMIC), which decide the lateral asymmetry.");
@@ -741,7 +811,8 @@ void V30(Context& c, Row& r) {
   r.value = first;
   Set(r, "XOFS = XOFSD from t = " + Fmt(first, 6) + " s (previous step " + Fmt(before, 6) + " s)",
       "the first recorded step with ATIME > 450 s", first > 450.0 && before <= 450.0,
-      "Program #9 run B, ras_speed.XOFS; the heading schedule (SWTCHF) sees it one step later, as in the DSL.");
+      "Program #9 run B, ras_speed.XOFS; the heading schedule (SWTCHF) sees it one step later, as in the "
+      "DSL.");
 }
 
 void V31(Context& c, Row& r) {
@@ -749,16 +820,19 @@ void V31(Context& c, Row& r) {
   auto adx = Window(run, "rel.A.B.ADX", 30.0, 35.0);
   const double end = adx.back();
   r.value = end;
-  Set(r, "ADX = " + Fmt(end, 4) + " L (" + Fmt(end * kLFt, 3) + " ft) at T = 35; dead zone +-0.001 L = +-0.528 ft",
+  Set(r,
+      "ADX = " + Fmt(end, 4) + " L (" + Fmt(end * kLFt, 3) +
+          " ft) at T = 35; dead zone +-0.001 L = +-0.528 ft",
       "|ADX| <= 0.001 L (+5 % for the approach into the zone)", std::fabs(end) <= 0.00105,
       "Program #8, calm, before the reference turn: the speed law's dead zone holds ADX inside +-0.001 L.");
 }
 
 void V42(Context& c, Row& r) {
   const Run& run = c.RunScenario("configs/uhrin1976/appendixC_famic_worst.yaml", {}, "", true);
-  Relative(r, MaxDev(Window(run, "rel.A.B.ADY", 35.0, 45.0), 0.2) * kLFt, 2.96,
-           "FAMIC with the worst-case speed factor SPDP2 = CDOT2^2 instead of SLOPES: max |ADY - DD| over T 35-45 "
-           "(Fig. C-8).");
+  Relative(
+      r, MaxDev(Window(run, "rel.A.B.ADY", 35.0, 45.0), 0.2) * kLFt, 2.96,
+      "FAMIC with the worst-case speed factor SPDP2 = CDOT2^2 instead of SLOPES: max |ADY - DD| over T 35-45 "
+      "(Fig. C-8).");
 }
 
 void V43(Context& c, Row& r) {
@@ -774,10 +848,12 @@ void V43(Context& c, Row& r) {
       }
   }
   r.value = warnings;
-  Set(r, std::to_string(warnings) + " collision warnings in " + std::to_string(runs) + " closed-loop runs" +
-             (which.empty() ? "" : " (" + which + ")"),
+  Set(r,
+      std::to_string(warnings) + " collision warnings in " + std::to_string(runs) + " closed-loop runs" +
+          (which.empty() ? "" : " (" + which + ")"),
       "0", warnings == 0,
-      "The warning fires when |ADY| < 0.04744 L (25.04 ft) and |ADX| < 1.0 L (seed 6778, 7037), once per step; "
+      "The warning fires when |ADY| < 0.04744 L (25.04 ft) and |ADX| < 1.0 L (seed 6778, 7037), once per "
+      "step; "
       "it is recorded in summary.json with its time.");
 }
 
@@ -805,23 +881,26 @@ void V49(Context& c, Row& r) {
   const double ua = x[va.hull_states.offset + 3], ub = x[vb.hull_states.offset + 3];
   const bool ok = std::fabs(dx + 5.0) < 1e-12 && std::fabs(dy - 0.4) < 1e-12 && ua == 1.0 && ub == 1.5;
   r.extra = {{"dx_L", dx}, {"dy_L", dy}, {"uA", ua}, {"uB", ub}};
-  Set(r, "start " + Fmt(-dx * kLFt, 6) + " ft astern, " + Fmt(dy * kLFt, 6) + " ft lateral; speeds " +
-             Fmt(ub * 15, 4) + " kt / " + Fmt(ua * 15, 4) + " kt",
+  Set(r,
+      "start " + Fmt(-dx * kLFt, 6) + " ft astern, " + Fmt(dy * kLFt, 6) + " ft lateral; speeds " +
+          Fmt(ub * 15, 4) + " kt / " + Fmt(ua * 15, 4) + " kt",
       "exact", ok && std::fabs(run.scenario->guidance()[0].period_T - 0.04) < 1e-12,
-      "Initial conditions of configs/uhrin1976/program06_swtch.yaml (every RAS program); DD = 0.2 L = 105.56 ft.");
+      "Initial conditions of configs/uhrin1976/program06_swtch.yaml (every RAS program); DD = 0.2 L = 105.56 "
+      "ft.");
 }
 
 using MeasureFn = void (*)(Context&, Row&);
 const std::map<std::string, MeasureFn>& Table() {
   static const std::map<std::string, MeasureFn> t{
-      {"V01", &V01}, {"V02", &V02}, {"V03", &V03}, {"V04", &V04}, {"V05", &V05}, {"V32", &V32}, {"V33", &V33},
-      {"V34", &V34}, {"V35", &V35}, {"V36", &V36}, {"V37", &V37}, {"V38", &V38}, {"V44", &V44},
-      {"V06", &V06}, {"V07", &V07}, {"V08", &V08}, {"V09", &V09}, {"V10", &V10}, {"V11", &V11},
-      {"V12", &V12}, {"V13", &V13}, {"V14", &V14}, {"V15", &V15}, {"V16", &V16}, {"V17", &V17},
-      {"V18", &V18}, {"V19", &V19}, {"V20", &V20}, {"V21", &V21}, {"V22", &V22}, {"V23", &V23},
-      {"V24", &V24}, {"V25", &V25}, {"V26", &V26}, {"V27", &V27}, {"V28", &V28}, {"V29", &V29},
-      {"V30", &V30}, {"V31", &V31}, {"V39", &V39}, {"V40", &V40}, {"V41", &V41}, {"V42", &V42},
-      {"V43", &V43}, {"V45", &V45}, {"V46", &V46}, {"V47", &V47}, {"V48", &V48}, {"V49", &V49}};
+      {"V01", &V01}, {"V02", &V02}, {"V03", &V03}, {"V04", &V04}, {"V05", &V05}, {"V32", &V32},
+      {"V33", &V33}, {"V34", &V34}, {"V35", &V35}, {"V36", &V36}, {"V37", &V37}, {"V38", &V38},
+      {"V44", &V44}, {"V06", &V06}, {"V07", &V07}, {"V08", &V08}, {"V09", &V09}, {"V10", &V10},
+      {"V11", &V11}, {"V12", &V12}, {"V13", &V13}, {"V14", &V14}, {"V15", &V15}, {"V16", &V16},
+      {"V17", &V17}, {"V18", &V18}, {"V19", &V19}, {"V20", &V20}, {"V21", &V21}, {"V22", &V22},
+      {"V23", &V23}, {"V24", &V24}, {"V25", &V25}, {"V26", &V26}, {"V27", &V27}, {"V28", &V28},
+      {"V29", &V29}, {"V30", &V30}, {"V31", &V31}, {"V39", &V39}, {"V40", &V40}, {"V41", &V41},
+      {"V42", &V42}, {"V43", &V43}, {"V45", &V45}, {"V46", &V46}, {"V47", &V47}, {"V48", &V48},
+      {"V49", &V49}};
   return t;
 }
 
@@ -907,7 +986,8 @@ int Context::threads() const {
 void Context::WriteRunDir(Run& r, const std::string& name) {
   if (out_dir_.empty()) return;
   Run* run = &r;
-  const std::string dir = (fs::path(out_dir_) / "runs" / (name.empty() ? run->scenario->name() : name)).string();
+  const std::string dir =
+      (fs::path(out_dir_) / "runs" / (name.empty() ? run->scenario->name() : name)).string();
   fs::create_directories(dir);
   // The numbers as CsvRecorder writes them (shortest round trip), without a stream.
   std::string csv;
@@ -931,8 +1011,9 @@ void Context::WriteRunDir(Run& r, const std::string& name) {
   for (std::size_t i = 0; i < run->scenario->vessels().size(); ++i) {
     const auto& v = run->scenario->vessels()[i];
     const auto& g = v.hull->geometry();
-    js << (i ? ", " : "") << "{\"name\": \"" << JsonEscape(v.name) << "\", \"length_L\": 1.0, \"beam_L\": "
-       << g.beam_ft / g.length_ft << ", \"length_ft\": " << g.length_ft << "}";
+    js << (i ? ", " : "") << "{\"name\": \"" << JsonEscape(v.name)
+       << "\", \"length_L\": 1.0, \"beam_L\": " << g.beam_ft / g.length_ft
+       << ", \"length_ft\": " << g.length_ft << "}";
   }
   js << "]}\n";
   WriteFileAtomic(dir + "/summary.json", js.str());
@@ -998,7 +1079,8 @@ double Context::CostAt(const std::string& rel_file, const std::vector<double>& x
   });
 }
 
-const OptRun& Context::Optimize(const std::string& rel_file, const std::string& optimizer_yaml, long max_evaluations) {
+const OptRun& Context::Optimize(const std::string& rel_file, const std::string& optimizer_yaml,
+                                long max_evaluations) {
   const std::string key = rel_file + "|" + optimizer_yaml + "|" + std::to_string(max_evaluations);
   std::shared_ptr<OptSlot> slot;
   bool compute = false;
@@ -1070,8 +1152,8 @@ const std::vector<const Run*> Context::runs() const {
 std::vector<Row> LoadTargets(const std::string& path) {
   const CsvTable t = CsvTable::Read(path);
   const std::string need = "the columns of validation-targets.csv (id, quantity, thesis_value, units, ...)";
-  const std::size_t ci = t.Column("id", need), cq = t.Column("quantity", need), cv = t.Column("thesis_value", need),
-                    cu = t.Column("units", need);
+  const std::size_t ci = t.Column("id", need), cq = t.Column("quantity", need),
+                    cv = t.Column("thesis_value", need), cu = t.Column("units", need);
   std::vector<Row> rows;
   for (const CsvRow& f : t.rows) {
     Row r;
@@ -1142,8 +1224,8 @@ void RunTasks(const std::vector<std::function<void()>>& tasks, int threads) {
 // report, can then start), then those that take the longest (a better balance of the threads
 // at the end); the rest in file order.
 int TaskRank(const std::string& id) {
-  static const std::vector<std::string> order{"V06", "V08", "V09", "V14", "V17", "V20", "V21", "V28", "V42",
-                                              "V32", "V33", "V02", "V04", "V38"};
+  static const std::vector<std::string> order{"V06", "V08", "V09", "V14", "V17", "V20", "V21",
+                                              "V28", "V42", "V32", "V33", "V02", "V04", "V38"};
   const auto it = std::find(order.begin(), order.end(), id);
   return it == order.end() ? static_cast<int>(order.size()) : static_cast<int>(it - order.begin());
 }
@@ -1152,7 +1234,8 @@ int TaskRank(const std::string& id) {
 std::vector<Row> ReproduceAll(Context& c, const std::function<void(const std::string&)>& progress) {
   auto rows = LoadTargets((fs::path(c.source_dir()) / "configs/uhrin1976/validation-targets.csv").string());
   // V47 and V43 summarise the runs of the others: measure them last.
-  std::stable_partition(rows.begin(), rows.end(), [](const Row& r) { return r.id != "V47" && r.id != "V43"; });
+  std::stable_partition(rows.begin(), rows.end(),
+                        [](const Row& r) { return r.id != "V47" && r.id != "V43"; });
   const bool timing = std::getenv("HELMSMAN_REPRODUCE_TIMES") != nullptr;  // per-target wall times on stderr
   std::mutex progress_mu;
   auto measure = [&](std::size_t i) {
@@ -1209,20 +1292,23 @@ std::string CompareOptimizers(Context& c, long budget) {
   csv << "problem,algorithm,evaluations,best_cost,cost_at_start,wall_s,code,reason\n";
   hist << "problem,algorithm,evaluations,best_cost\n";
   tab << "\n## Optimisers compared (FEA and FEB, " << budget << " evaluations each)\n\n"
-      << "| problem | algorithm | evaluations | best cost | wall time (s) | termination |\n|---|---|---|---|---|---|\n";
+      << "| problem | algorithm | evaluations | best cost | wall time (s) | termination "
+         "|\n|---|---|---|---|---|---|\n";
   for (const auto& pr : problems) {
     for (const auto& al : algos) {
       const OptRun& o = c.Optimize(pr.second, al.second, budget);
-      csv << pr.first << "," << CsvQuote(al.first) << "," << o.result.evaluations << "," << std::setprecision(10)
-          << o.result.f << "," << o.cost_at_start << "," << o.wall_s << "," << o.result.code << ","
-          << CsvQuote(o.result.reason) << "\n";
-      for (const auto& h : o.best_history) hist << pr.first << "," << CsvQuote(al.first) << "," << h.first << "," << h.second << "\n";
-      tab << "| " << pr.first << " | " << al.first << " | " << o.result.evaluations << " | " << Fmt(o.result.f, 6) << " | "
-          << Fmt(o.wall_s, 3) << " | " << o.result.reason << " |\n";
+      csv << pr.first << "," << CsvQuote(al.first) << "," << o.result.evaluations << ","
+          << std::setprecision(10) << o.result.f << "," << o.cost_at_start << "," << o.wall_s << ","
+          << o.result.code << "," << CsvQuote(o.result.reason) << "\n";
+      for (const auto& h : o.best_history)
+        hist << pr.first << "," << CsvQuote(al.first) << "," << h.first << "," << h.second << "\n";
+      tab << "| " << pr.first << " | " << al.first << " | " << o.result.evaluations << " | "
+          << Fmt(o.result.f, 6) << " | " << Fmt(o.wall_s, 3) << " | " << o.result.reason << " |\n";
     }
   }
   tab << "\nThe published optimum costs are 60.7103 (FEA, Table III-1) and 0.009145 (FEB, Table III-2); "
-         "the model's costs at the published gains are in rows V03 and V05. The best-cost-against-evaluations "
+         "the model's costs at the published gains are in rows V03 and V05. The "
+         "best-cost-against-evaluations "
          "curves are in optimizer_comparison.png.\n";
   if (!c.out_dir().empty()) {
     WriteFileAtomic((fs::path(c.out_dir()) / "optimizer_comparison.csv").string(), csv.str());
@@ -1268,8 +1354,10 @@ class FigurePlotter {
       std::ifstream f(j.status);
       std::string line;
       while (std::getline(f, line)) {
-        if (line.rfind("ok ", 0) == 0) status_[line.substr(3)] = true;
-        else if (line.rfind("failed ", 0) == 0) status_[line.substr(7)] = false;
+        if (line.rfind("ok ", 0) == 0)
+          status_[line.substr(3)] = true;
+        else if (line.rfind("failed ", 0) == 0)
+          status_[line.substr(7)] = false;
       }
       boost::system::error_code ec;
       fs::remove(j.status, ec);
@@ -1333,7 +1421,8 @@ class FigurePlotter {
 
 }  // namespace
 
-std::vector<Row> WriteReport(Context& c, bool plots, const std::function<void(const std::string&)>& progress) {
+std::vector<Row> WriteReport(Context& c, bool plots,
+                             const std::function<void(const std::string&)>& progress) {
   const std::string& out = c.out_dir();
   const std::string& source = c.source_dir();
   const std::string script = (fs::path(source) / "tools" / "reproduce" / "plot_runs.py").string();
@@ -1368,8 +1457,9 @@ std::vector<Row> WriteReport(Context& c, bool plots, const std::function<void(co
         const std::string cmd = "'" + plot + "' '" + r->run_dir + "' > '" + r->run_dir + "/plot.log' 2>&1";
         ok[r->run_dir] = std::system(cmd.c_str()) == 0;
       }
-      const std::string cmd = "/usr/bin/python3 '" + (fs::path(source) / "tools/plot_lib/optim_compare.py").string() +
-                              "' '" + out + "' > '" + out + "/optim_plot.log' 2>&1";
+      const std::string cmd = "/usr/bin/python3 '" +
+                              (fs::path(source) / "tools/plot_lib/optim_compare.py").string() + "' '" + out +
+                              "' > '" + out + "/optim_plot.log' 2>&1";
       ok[out] = std::system(cmd.c_str()) == 0;
     }
     for (const Run* r : c.runs()) {
@@ -1379,13 +1469,17 @@ std::vector<Row> WriteReport(Context& c, bool plots, const std::function<void(co
                   << " failed; the report has no figures for it\n";
         continue;
       }
-      for (const char* f : {"geographic.png", "relative_track.png", "separation.png", "yaw.png", "rudder.png", "speed.png"}) {
+      for (const char* f :
+           {"geographic.png", "relative_track.png", "separation.png", "yaw.png", "rudder.png", "speed.png"}) {
         fs::path p = fs::path(r->run_dir) / f;
         if (fs::exists(p)) figures.push_back(fs::relative(p, out).string());
       }
     }
-    if (ok[out]) figures.insert(figures.begin(), "optimizer_comparison.png");
-    else std::cerr << "helmsman reproduce: warning: the optimiser comparison plot failed (" << out << "/optim_plot.log)\n";
+    if (ok[out])
+      figures.insert(figures.begin(), "optimizer_comparison.png");
+    else
+      std::cerr << "helmsman reproduce: warning: the optimiser comparison plot failed (" << out
+                << "/optim_plot.log)\n";
   }
   WriteFileAtomic((fs::path(out) / "reproduction.md").string(), ToMarkdown(rows, figures) + comparison);
   return rows;
@@ -1411,7 +1505,8 @@ std::string ToMarkdown(const std::vector<Row>& rows, const std::vector<std::stri
   o << "| id | quantity | thesis | measured | tolerance | status | note |\n|---|---|---|---|---|---|---|\n";
   auto cell = [](std::string s) {
     std::string out;
-    for (char ch : s) out += ch == '|' ? std::string("\\|") : (ch == '\n' ? std::string(" ") : std::string(1, ch));
+    for (char ch : s)
+      out += ch == '|' ? std::string("\\|") : (ch == '\n' ? std::string(" ") : std::string(1, ch));
     return out;
   };
   // The thesis value with its unit, unless the value already names it ("55.419 ft") or the
@@ -1421,8 +1516,9 @@ std::string ToMarkdown(const std::vector<Row>& rows, const std::vector<std::stri
     return (u.empty() || u == "-" || names_it) ? v : v + " " + u;
   };
   for (const auto& r : rows)
-    o << "| " << r.id << " | " << cell(r.quantity) << " | " << cell(with_unit(r.thesis_value, r.unit)) << " | "
-      << cell(r.measured_value) << " | " << cell(r.tolerance) << " | **" << r.status << "** | " << cell(r.note) << " |\n";
+    o << "| " << r.id << " | " << cell(r.quantity) << " | " << cell(with_unit(r.thesis_value, r.unit))
+      << " | " << cell(r.measured_value) << " | " << cell(r.tolerance) << " | **" << r.status << "** | "
+      << cell(r.note) << " |\n";
   if (!figures.empty()) {
     o << "\n## Figures\n\n";
     o << "Approach and turn runs: geographic plot, separation (longitudinal DX, lateral DY), yaw and yaw "

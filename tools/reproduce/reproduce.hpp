@@ -20,7 +20,7 @@ namespace helmsman::reproduce {
 // One row of reproduction.csv.
 struct Row {
   std::string id, quantity, thesis_value, measured_value, unit, tolerance, status, note;
-  double value = 0.0 / 0.0;  // the primary measured number (for tests), NaN if none
+  double value = 0.0 / 0.0;             // the primary measured number (for tests), NaN if none
   std::map<std::string, double> extra;  // secondary measured numbers by name (for tests)
 };
 
@@ -29,8 +29,8 @@ struct Run {
   std::unique_ptr<Scenario> scenario;
   MemoryRecorder rec;
   RunResult result;
-  std::string run_dir;  // where timeseries.csv/summary.json were written ("" if not)
-  bool figures = false; // plot it for the report
+  std::string run_dir;   // where timeseries.csv/summary.json were written ("" if not)
+  bool figures = false;  // plot it for the report
   std::vector<double> Col(const std::string& name) const { return rec.Column(name); }
 };
 
@@ -110,7 +110,8 @@ std::string CompareOptimizers(Context& c, long budget = 400);
 // tools/plot's library while the rest is computed; none if `plots` is false; a run whose
 // plot fails is reported on stderr and has no figures), reproduction.csv and
 // reproduction.md. Returns the rows.
-std::vector<Row> WriteReport(Context& c, bool plots, const std::function<void(const std::string&)>& progress = {});
+std::vector<Row> WriteReport(Context& c, bool plots,
+                             const std::function<void(const std::string&)>& progress = {});
 
 std::string ToCsv(const std::vector<Row>& rows);
 std::string ToMarkdown(const std::vector<Row>& rows, const std::vector<std::string>& figures);

@@ -59,8 +59,10 @@ struct Distribution {
     u = std::min(std::max(u, 1e-300), 1.0 - 1e-16);
     const boost::math::normal N(0.0, 1.0);
     switch (kind) {
-      case kUniform: return Num(a + u * (b - a));
-      case kNormal: return Num(mean + sd * boost::math::quantile(N, u));
+      case kUniform:
+        return Num(a + u * (b - a));
+      case kNormal:
+        return Num(mean + sd * boost::math::quantile(N, u));
       case kTruncNormal: {
         const double pa = boost::math::cdf(N, (a - mean) / sd), pb = boost::math::cdf(N, (b - mean) / sd);
         return Num(mean + sd * boost::math::quantile(N, pa + u * (pb - pa)));
@@ -133,11 +135,13 @@ Spec LoadSpec(const std::string& path) {
   s.file = path;
   s.name = root.Require<std::string>("sweep");
   if (s.name.empty() || s.name.find_first_of("/\\") != std::string::npos || s.name == "." || s.name == "..")
-    root.Child("sweep").Fail("'" + s.name + "' is not a sweep name", "a name without '/' (the default output is out/sweeps/<name>)");
+    root.Child("sweep").Fail("'" + s.name + "' is not a sweep name",
+                             "a name without '/' (the default output is out/sweeps/<name>)");
   root.Optional<std::string>("description", "");
   s.scenario_file = root.Path("scenario");
   if (!fs::is_regular_file(s.scenario_file))
-    root.Child("scenario").Fail("no such scenario file '" + s.scenario_file + "'", "a scenario YAML, relative to this file");
+    root.Child("scenario")
+        .Fail("no such scenario file '" + s.scenario_file + "'", "a scenario YAML, relative to this file");
   s.text = ReadText(path) + "\n---\n" + ReadText(s.scenario_file);
   const double seed = root.Number("seed", 1975, 0, 9.007199254740992e15);
   if (seed != std::floor(seed)) root.Child("seed").Fail("must be a whole number", "");
@@ -145,7 +149,8 @@ Spec LoadSpec(const std::string& path) {
   for (const auto& it : root.OptionalChild("seeds").Items()) s.seed_keys.push_back(it.As<std::string>());
   for (const auto& it : root.OptionalChild("set").Items()) {
     const std::string a = it.As<std::string>();
-    if (a.find('=') == std::string::npos) it.Fail("'" + a + "' is not key.path=value", "e.g. time.t_end_T=45");
+    if (a.find('=') == std::string::npos)
+      it.Fail("'" + a + "' is not key.path=value", "e.g. time.t_end_T=45");
     s.extra_set.push_back(a);
   }
 
@@ -154,7 +159,8 @@ Spec LoadSpec(const std::string& path) {
   const double limit_cases = 1e6;
   if (type == "grid") {
     ConfigNode ps = d.Child("parameters");
-    if (!ps.IsMap() || ps.Keys().empty()) ps.Fail("must map key paths to lists of values", "e.g. {vessels[1].initial.y_L: [0.3, 0.4]}");
+    if (!ps.IsMap() || ps.Keys().empty())
+      ps.Fail("must map key paths to lists of values", "e.g. {vessels[1].initial.y_L: [0.3, 0.4]}");
     std::vector<std::vector<std::string>> values;
     double n = 1;
     for (const auto& k : ps.Keys()) {
@@ -196,7 +202,9 @@ Spec LoadSpec(const std::string& path) {
     if (n != std::floor(n)) d.Child("samples").Fail("must be a whole number", "");
     const std::size_t N = static_cast<std::size_t>(n);
     ConfigNode ps = d.Child("parameters");
-    if (!ps.IsMap() || ps.Keys().empty()) ps.Fail("must map key paths to distributions", "e.g. {time.dt_T: {distribution: uniform, low: 0.02, high: 0.04}}");
+    if (!ps.IsMap() || ps.Keys().empty())
+      ps.Fail("must map key paths to distributions",
+              "e.g. {time.dt_T: {distribution: uniform, low: 0.02, high: 0.04}}");
     std::vector<Distribution> dist;
     for (const auto& k : ps.Keys()) {
       s.inputs.push_back(k);
@@ -218,7 +226,8 @@ Spec LoadSpec(const std::string& path) {
         std::iota(perm.begin(), perm.end(), 0);
         for (std::size_t i = N; i-- > 1;) std::swap(perm[i], perm[static_cast<std::size_t>(g() % (i + 1))]);
         for (std::size_t i = 0; i < N; ++i)
-          s.cases[i][j] = dist[j].Value((static_cast<double>(perm[i]) + Uniform01(g)) / static_cast<double>(N));
+          s.cases[i][j] =
+              dist[j].Value((static_cast<double>(perm[i]) + Uniform01(g)) / static_cast<double>(N));
       }
     }
   }
@@ -244,8 +253,10 @@ Spec LoadSpec(const std::string& path) {
     t.node = c;
     t.signal = c.Require<std::string>("signal");
     const std::string k = c.Choice("kind", {"iae", "itae", "ise", "itse"}, "iae");
-    t.kind = k == "iae" ? optimize::CostTerm::kIAE : k == "itae" ? optimize::CostTerm::kITAE
-             : k == "ise" ? optimize::CostTerm::kISE : optimize::CostTerm::kITSE;
+    t.kind = k == "iae"    ? optimize::CostTerm::kIAE
+             : k == "itae" ? optimize::CostTerm::kITAE
+             : k == "ise"  ? optimize::CostTerm::kISE
+                           : optimize::CostTerm::kITSE;
     t.target = c.Number("target", 0.0, -INFINITY, INFINITY);
     t.scale = c.Number("scale", 1.0, -INFINITY, INFINITY);
     cm.spec.terms.push_back(t);
@@ -254,7 +265,8 @@ Spec LoadSpec(const std::string& path) {
       if (w.size() != 2) c.Child("window_T").Fail("must be [from, to]", "two times in T");
       cm.spec.t0 = w[0].As<double>();
       cm.spec.t1 = w[1].As<double>();
-      if (!(cm.spec.t1 > cm.spec.t0)) c.Child("window_T").Fail("the window ends before it starts", "[from, to] with from < to");
+      if (!(cm.spec.t1 > cm.spec.t0))
+        c.Child("window_T").Fail("the window ends before it starts", "[from, to] with from < to");
     }
     s.costs.push_back(cm);
   }
@@ -308,7 +320,9 @@ CaseResult RunCase(const Spec& s, PluginHost& host, std::size_t i) {
     const auto& rows = rec.rows();
     auto col = [&](const std::string& n) -> std::size_t {
       const auto it = std::find(cols.begin(), cols.end(), n);
-      if (it == cols.end()) throw ConfigError(s.file + ": error: metrics: no recorded column '" + n + "'; see the CSV header of helmsman run");
+      if (it == cols.end())
+        throw ConfigError(s.file + ": error: metrics: no recorded column '" + n +
+                          "'; see the CSV header of helmsman run");
       return static_cast<std::size_t>(it - cols.begin());
     };
     for (const auto& f : s.finals) r.metrics.push_back(rows.back()[col(f)]);
@@ -360,13 +374,15 @@ void Validate(const Spec& s, PluginHost& host) {
   for (const auto& c : s.costs) wanted.push_back(c.spec.terms[0].signal);
   for (std::size_t k = 0; k < wanted.size(); ++k)
     if (std::find(cols.begin(), cols.end(), wanted[k]) == cols.end())
-      s.metric_nodes[k].Fail("the scenario records no column '" + wanted[k] + "'",
-                             "a column of its timeseries.csv, e.g. " + cols[std::min<std::size_t>(2, cols.size() - 1)]);
+      s.metric_nodes[k].Fail(
+          "the scenario records no column '" + wanted[k] + "'",
+          "a column of its timeseries.csv, e.g. " + cols[std::min<std::size_t>(2, cols.size() - 1)]);
   for (const auto& c : s.costs) {
     if (c.spec.t1 < 1e300 && c.spec.t1 > sc->integrator().t_end_T + 1e-9)
-      c.spec.terms[0].node.Child("window_T").Fail("the window ends after the run (t_end_T = " +
-                                                       FormatNumber(sc->integrator().t_end_T) + ")",
-                                                   "a window within the run");
+      c.spec.terms[0]
+          .node.Child("window_T")
+          .Fail("the window ends after the run (t_end_T = " + FormatNumber(sc->integrator().t_end_T) + ")",
+                "a window within the run");
   }
 }
 
@@ -374,9 +390,11 @@ CaseResult ParseRow(const Spec& s, const std::string& line) {
   CaseResult r;
   const auto f = SplitCsv(line);
   const std::size_t nin = s.inputs.size() + s.seed_keys.size(), nm = MetricNames(s).size();
-  if (f.size() < 1 + nin + nm + 3) throw Error("journal line has " + std::to_string(f.size()) + " fields: " + line);
+  if (f.size() < 1 + nin + nm + 3)
+    throw Error("journal line has " + std::to_string(f.size()) + " fields: " + line);
   r.index = static_cast<std::size_t>(std::stoull(f[0]));
-  for (std::size_t k = 0; k < nm; ++k) r.metrics.push_back(f[1 + nin + k] == "nan" ? std::nan("") : std::stod(f[1 + nin + k]));
+  for (std::size_t k = 0; k < nm; ++k)
+    r.metrics.push_back(f[1 + nin + k] == "nan" ? std::nan("") : std::stod(f[1 + nin + k]));
   r.ok = f[1 + nin + nm] == "ok";
   r.wall_s = std::stod(f.back());
   r.row = line.substr(0, line.rfind(','));
@@ -419,7 +437,8 @@ void Journal::Append(const CaseResult& r) {
   const std::string line = r.row + "," + Num(r.wall_s) + "\n";
   // one write per line (O_APPEND): a kill leaves whole lines, or a last partial one that
   // ReadJournal skips; fdatasync so that a finished case survives a crash of the machine
-  if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size())) throw Error("cannot write the journal " + file_);
+  if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
+    throw Error("cannot write the journal " + file_);
   ::fdatasync(fd_);
 }
 
@@ -455,9 +474,9 @@ void WriteOutputs(const std::string& dir, const Spec& s, const std::map<std::siz
   std::size_t failures = 0;
   for (const auto& [i, r] : done) failures += r.ok ? 0 : 1;
   std::ostringstream j;
-  j << "{\n  \"sweep\": \"" << JsonEscape(s.name) << "\",\n  \"file\": \"" << JsonEscape(s.file) << "\",\n  \"cases\": "
-    << s.cases.size() << ",\n  \"finished\": " << done.size() << ",\n  \"failures\": " << failures
-    << ",\n  \"seed\": " << s.seed << ",\n  \"metrics\": {";
+  j << "{\n  \"sweep\": \"" << JsonEscape(s.name) << "\",\n  \"file\": \"" << JsonEscape(s.file)
+    << "\",\n  \"cases\": " << s.cases.size() << ",\n  \"finished\": " << done.size()
+    << ",\n  \"failures\": " << failures << ",\n  \"seed\": " << s.seed << ",\n  \"metrics\": {";
   for (std::size_t k = 0; k < names.size(); ++k) {
     std::vector<double> v;
     for (const auto& [i, r] : done)
@@ -477,10 +496,11 @@ void WriteOutputs(const std::string& dir, const Spec& s, const std::map<std::siz
       return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
     };
     auto js = [](double x) { return std::isfinite(x) ? Num(x) : std::string("null"); };
-    j << (k ? ",\n" : "\n") << "    \"" << JsonEscape(names[k]) << "\": {\"count\": " << v.size() << ", \"mean\": "
-      << js(mean) << ", \"sd\": " << js(sd) << ", \"min\": " << js(v.empty() ? NAN : v.front()) << ", \"max\": "
-      << js(v.empty() ? NAN : v.back()) << ", \"q05\": " << js(q(0.05)) << ", \"q25\": " << js(q(0.25))
-      << ", \"median\": " << js(q(0.5)) << ", \"q75\": " << js(q(0.75)) << ", \"q95\": " << js(q(0.95)) << "}";
+    j << (k ? ",\n" : "\n") << "    \"" << JsonEscape(names[k]) << "\": {\"count\": " << v.size()
+      << ", \"mean\": " << js(mean) << ", \"sd\": " << js(sd)
+      << ", \"min\": " << js(v.empty() ? NAN : v.front()) << ", \"max\": " << js(v.empty() ? NAN : v.back())
+      << ", \"q05\": " << js(q(0.05)) << ", \"q25\": " << js(q(0.25)) << ", \"median\": " << js(q(0.5))
+      << ", \"q75\": " << js(q(0.75)) << ", \"q95\": " << js(q(0.95)) << "}";
   }
   j << "\n  }\n}\n";
   WriteFileAtomic((fs::path(dir) / "summary.json").string(), j.str());

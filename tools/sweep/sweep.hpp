@@ -27,16 +27,16 @@ struct CostMetric {
 
 struct Spec {
   std::string name, file, scenario_file, text;  // text: sweep + scenario (the journal fingerprint)
-  std::vector<std::string> inputs;               // key paths, in column order
-  std::vector<std::vector<std::string>> cases;   // per case: one value text per input
-  std::vector<std::string> seed_keys;            // set per case to StreamSeed(seed, index)
+  std::vector<std::string> inputs;              // key paths, in column order
+  std::vector<std::vector<std::string>> cases;  // per case: one value text per input
+  std::vector<std::string> seed_keys;           // set per case to StreamSeed(seed, index)
   std::uint64_t seed = 1975;
-  std::vector<std::string> finals;               // recorded columns: value at the last row
-  std::vector<std::string> maxabs;               // recorded columns: max |value|
+  std::vector<std::string> finals;  // recorded columns: value at the last row
+  std::vector<std::string> maxabs;  // recorded columns: max |value|
   std::vector<CostMetric> costs;
-  std::vector<std::string> extra_set;            // overrides applied to every case
-  ConfigNode design_node;                        // for errors found when the cases load
-  std::vector<ConfigNode> metric_nodes;          // per metric (finals, max_abs, costs)
+  std::vector<std::string> extra_set;    // overrides applied to every case
+  ConfigNode design_node;                // for errors found when the cases load
+  std::vector<ConfigNode> metric_nodes;  // per metric (finals, max_abs, costs)
 };
 
 // Reads and checks a sweep file (strict keys, file:line:col errors), expanding the design.
@@ -52,7 +52,7 @@ std::vector<std::string> CaseOverrides(const Spec& s, std::size_t index);
 struct CaseResult {
   std::size_t index = 0;
   bool ok = false;
-  std::string row;   // case,<inputs>,<metrics>,status,reason  (deterministic text)
+  std::string row;  // case,<inputs>,<metrics>,status,reason  (deterministic text)
   double wall_s = 0;
   std::vector<double> metrics;
 };

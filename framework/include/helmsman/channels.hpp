@@ -26,7 +26,9 @@ class StandaloneChannels : public ChannelMap {
   }
   std::size_t Command(const std::string& name) const override { return Find(commands_, name, "command"); }
   std::size_t Signal(const std::string& name) const override { return Find(signals_, name, "signal"); }
-  bool HasCommand(const std::string& name) const override { return Index(commands_, name) < commands_.size(); }
+  bool HasCommand(const std::string& name) const override {
+    return Index(commands_, name) < commands_.size();
+  }
   bool HasSignal(const std::string& name) const override { return Index(signals_, name) < signals_.size(); }
   // Commands and signals at their declared initial values.
   Commands MakeCommands() const {

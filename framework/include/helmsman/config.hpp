@@ -25,13 +25,13 @@ namespace helmsman {
 // crash or a hang.
 struct InputLimits {
   // 1 MB is 150 times the largest file of the tree and parses in well under a second.
-  static constexpr std::uintmax_t kYamlBytes = 1u << 20;    // a YAML file: 1 MB
-  static constexpr std::uintmax_t kXmlBytes = 1u << 20;     // a URDF file: 1 MB
-  static constexpr int kNestingDepth = 64;                  // nested YAML maps/lists, XML elements
-  static constexpr std::size_t kYamlNodes = 1000000;        // nodes of a document, aliases expanded
-  static constexpr std::size_t kNameBytes = 255;            // one file or directory name
-  static constexpr std::size_t kPathBytes = 4095;           // a whole path
-  static constexpr std::size_t kListedErrors = 20;          // errors listed at once, then "N more"
+  static constexpr std::uintmax_t kYamlBytes = 1u << 20;  // a YAML file: 1 MB
+  static constexpr std::uintmax_t kXmlBytes = 1u << 20;   // a URDF file: 1 MB
+  static constexpr int kNestingDepth = 64;                // nested YAML maps/lists, XML elements
+  static constexpr std::size_t kYamlNodes = 1000000;      // nodes of a document, aliases expanded
+  static constexpr std::size_t kNameBytes = 255;          // one file or directory name
+  static constexpr std::size_t kPathBytes = 4095;         // a whole path
+  static constexpr std::size_t kListedErrors = 20;        // errors listed at once, then "N more"
 };
 
 // "" if `path` is short enough to name a file here, else what is wrong with it, e.g.
@@ -56,8 +56,7 @@ class ConfigNode {
   // Parses a YAML file; a syntax error becomes a ConfigError with file:line:col. The file
   // and every override pass CheckYamlText, so the tree is finite and not deeper than the
   // limit: the recursive walks below (CheckAllKeysUsed, MarkAllUsed) always end.
-  static ConfigNode LoadFile(const std::string& path,
-                             const std::vector<std::string>& overrides = {});
+  static ConfigNode LoadFile(const std::string& path, const std::vector<std::string>& overrides = {});
   // Parses YAML text; `name` stands in for the file name in messages.
   static ConfigNode LoadString(const std::string& text, const std::string& name);
 
@@ -128,11 +127,11 @@ class ConfigNode {
   struct Shared {
     std::string file;
     std::map<std::string, std::set<std::string>> used;  // key path -> keys asked for
-    std::vector<std::string> overridden;                 // key paths set by --set / hull_set
+    std::vector<std::string> overridden;                // key paths set by --set / hull_set
   };
   ConfigNode(YAML::Node node, std::shared_ptr<Shared> shared, std::string path);
   std::string ChildPath(const std::string& key) const;
-  std::string OverrideAt(const std::string& path) const;  // "file: --set KEY" or 
+  std::string OverrideAt(const std::string& path) const;  // "file: --set KEY" or
   void MarkUsed(const std::string& key) const;
   // Appends up to InputLimits::kListedErrors messages to `errors` and counts all in `count`.
   void CollectUnused(std::vector<std::string>& errors, std::size_t& count) const;

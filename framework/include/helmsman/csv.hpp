@@ -73,15 +73,17 @@ class CsvTable {
         std::set<std::string> seen;
         for (const auto& h : fields) {
           if (h.empty()) Fail(path, line, "header", "empty column name", "every column needs a name");
-          if (!seen.insert(h).second) Fail(path, line, h, "duplicate column name", "column names must be unique");
+          if (!seen.insert(h).second)
+            Fail(path, line, h, "duplicate column name", "column names must be unique");
         }
         t.header = std::move(fields);
         t.header_line = line;
         continue;
       }
       if (fields.size() != t.header.size()) {
-        const std::string col = fields.size() < t.header.size() ? t.header[fields.size()]
-                                                                : "field " + std::to_string(t.header.size() + 1);
+        const std::string col = fields.size() < t.header.size()
+                                    ? t.header[fields.size()]
+                                    : "field " + std::to_string(t.header.size() + 1);
         Fail(path, line, col,
              "ragged row: " + std::to_string(fields.size()) + " fields, the header has " +
                  std::to_string(t.header.size()),
@@ -119,7 +121,8 @@ class CsvTable {
     const double v = std::strtod(s.c_str(), &end);
     if (end != s.c_str() + s.size()) Fail(path, row.line, name, "'" + s + "' is not a number", allowed);
     if (!std::isfinite(v)) Fail(path, row.line, name, "'" + s + "' is not finite (NaN or infinity)", allowed);
-    if (errno == ERANGE && v != 0) Fail(path, row.line, name, "'" + s + "' is out of the range of a double", allowed);
+    if (errno == ERANGE && v != 0)
+      Fail(path, row.line, name, "'" + s + "' is out of the range of a double", allowed);
     return v;
   }
   // The field as an integer in [lo, hi].

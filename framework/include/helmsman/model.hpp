@@ -26,9 +26,9 @@ class ConfigNode;
 
 // A state a component declares; the Scenario builds one flat layout from all of them.
 struct StateSpec {
-  std::string name;   // e.g. "delta_deg"; recorded as <vessel>.<component>.<name>
+  std::string name;  // e.g. "delta_deg"; recorded as <vessel>.<component>.<name>
   double initial = 0;
-  std::string unit;   // documentation only, e.g. "deg", "L", "1/T"
+  std::string unit;  // documentation only, e.g. "deg", "L", "1/T"
 };
 
 // Base class for per-run memory (gain-schedule counters, delay lines, RNG state).
@@ -62,10 +62,10 @@ inline RelativePosition Relative(const Kinematics& a, const Kinematics& b) {
 // vessel from the declarations, and each component resolves its names to slots once, in
 // Connect(), so the hot loop indexes arrays and compares no string.
 struct ChannelSpec {
-  std::string name;   // e.g. "rudder_deg", "port_rudder.angle_deg", "propeller_rps"
-  std::string unit;   // e.g. "deg", "u1", "rps", "1" (documentation and `helmsman check`)
-  double initial = 0; // commands: the value until something writes it (NaN = unset);
-                      // signals: the value every evaluation starts from
+  std::string name;       // e.g. "rudder_deg", "port_rudder.angle_deg", "propeller_rps"
+  std::string unit;       // e.g. "deg", "u1", "rps", "1" (documentation and `helmsman check`)
+  double initial = 0;     // commands: the value until something writes it (NaN = unset);
+                          // signals: the value every evaluation starts from
   bool required = false;  // a read that must be connected: a signal some component writes,
                           // or a command some guidance law, event or `commands:` entry sets
 };
@@ -121,8 +121,7 @@ class Hull {
   virtual ~Hull() = default;
   virtual std::vector<StateSpec> States() const = 0;
   // dx/dT of the hull states, given the signals of this evaluation.
-  virtual void Derivatives(double T, const double* x, const VesselSignals& s,
-                           double* dxdT) const = 0;
+  virtual void Derivatives(double T, const double* x, const VesselSignals& s, double* dxdT) const = 0;
   // The signals the hull reads (e.g. a rudder angle), and their slots (once, at load).
   virtual std::vector<ChannelSpec> SignalsRead() const { return {}; }
   virtual void Connect(const ChannelMap& m) { (void)m; }
@@ -135,7 +134,9 @@ class Hull {
   // Extra recorded columns <vessel>.<name> (e.g. the rudder angle the hull sees).
   virtual Columns RecordColumns() const { return {}; }
   virtual void Record(const double* x, const VesselSignals& s, double* out) const {
-    (void)x; (void)s; (void)out;
+    (void)x;
+    (void)s;
+    (void)out;
   }
   // The units of VesselSignals::X, Y, K (force) and N, K (moment) for this hull, in SI.
   // Interaction models and force models that compute in SI divide by them.
@@ -144,9 +145,9 @@ class Hull {
   const HullGeometry& geometry() const { return geometry_; }
   double length_ft() const { return length_ft_; }
   double speed_kt() const { return speed_kt_; }
-  double length_m() const { return length_ft_ * 0.3048; }            // L in metres
+  double length_m() const { return length_ft_ * 0.3048; }             // L in metres
   double speed_m_s() const { return speed_kt_ * (1852.0 / 3600.0); }  // u1 in m/s
-  double time_scale_s() const { return time_scale_s_; }  // L/u1 in seconds (LUC)
+  double time_scale_s() const { return time_scale_s_; }               // L/u1 in seconds (LUC)
 
  protected:
   HullGeometry geometry_;
@@ -157,7 +158,7 @@ class Hull {
 // What a hull model's factory receives: its data file (the hull YAML, opened at
 // `coefficients`'s parent) and the geometry from the URDF it names.
 struct HullContext {
-  const ConfigNode* data;     // the whole hull YAML
+  const ConfigNode* data;  // the whole hull YAML
   HullGeometry geometry;
   double length_ft, speed_kt, time_scale_s;
 };
@@ -166,10 +167,10 @@ struct HullContext {
 // What actuators, force models and guidance see of their vessel at one evaluation.
 struct ActuatorIO {
   double T;
-  const double* x;            // this actuator's own states
-  RunMemory* memory;          // from AllocateMemory() (may be null)
+  const double* x;    // this actuator's own states
+  RunMemory* memory;  // from AllocateMemory() (may be null)
   const Commands& cmd;
-  const Kinematics& kin;      // the vessel's motion (effective speed already set)
+  const Kinematics& kin;  // the vessel's motion (effective speed already set)
 };
 
 // Actuator: rudder servo, propulsion plant... declares its own states.
@@ -189,13 +190,18 @@ class Actuator {
   virtual void Outputs(const ActuatorIO& io, VesselSignals& s) const = 0;
   // dx/dT of the actuator's own states.
   virtual void Derivatives(const ActuatorIO& io, const VesselSignals& s, double* dxdT) const {
-    (void)io; (void)s; (void)dxdT;
+    (void)io;
+    (void)s;
+    (void)dxdT;
   }
   // Once after each accepted integration step (delay lines, start-up switches).
   virtual void EndStep(const ActuatorIO& io) const { (void)io; }
   // Extra recorded values, beside its states.
   virtual Columns RecordColumns() const { return {}; }
-  virtual void Record(const ActuatorIO& io, double* out) const { (void)io; (void)out; }
+  virtual void Record(const ActuatorIO& io, double* out) const {
+    (void)io;
+    (void)out;
+  }
 };
 
 // ---------------------------------------------------------------------------------------
@@ -208,18 +214,25 @@ class ForceModel {
   virtual std::unique_ptr<RunMemory> AllocateMemory() const { return nullptr; }
   // Once per integration step, before it (e.g. draw a random number held over the step).
   virtual void BeginStep(double T, const Kinematics& kin, RunMemory* m) const {
-    (void)T; (void)kin; (void)m;
+    (void)T;
+    (void)kin;
+    (void)m;
   }
   // Adds this model's forces to `s`. kin.u excludes any speed offset the model adds itself.
-  virtual void Apply(double T, const Kinematics& kin, const RunMemory* m,
-                     VesselSignals& s) const = 0;
+  virtual void Apply(double T, const Kinematics& kin, const RunMemory* m, VesselSignals& s) const = 0;
   // Once after each step of length dT.
   virtual void EndStep(double T, double dT, const Kinematics& kin, RunMemory* m) const {
-    (void)T; (void)dT; (void)kin; (void)m;
+    (void)T;
+    (void)dT;
+    (void)kin;
+    (void)m;
   }
   virtual Columns RecordColumns() const { return {}; }
   virtual void Record(double T, const Kinematics& kin, const RunMemory* m, double* out) const {
-    (void)T; (void)kin; (void)m; (void)out;
+    (void)T;
+    (void)kin;
+    (void)m;
+    (void)out;
   }
 };
 
@@ -227,8 +240,8 @@ class ForceModel {
 // InteractionModel: forces that need two vessels (ship-ship interaction).
 // `a` is the reference (supply) ship, `b` the other one.
 struct PairForces {
-  double Xa = 0, Ya = 0, Na = 0;   // on vessel a, prime units
-  double Xb = 0, Yb = 0, Nb = 0;   // on vessel b
+  double Xa = 0, Ya = 0, Na = 0;  // on vessel a, prime units
+  double Xb = 0, Yb = 0, Nb = 0;  // on vessel b
 };
 struct VesselInfo {
   const Hull* hull;
@@ -263,7 +276,7 @@ class Sensor {
 struct GuidanceContext {
   double T;
   const WorldView& world;
-  std::size_t controlled;                 // index of the controlled vessel
+  std::size_t controlled;                   // index of the controlled vessel
   const std::vector<double>& measurements;  // the controlled vessel's sensor channels
   const std::vector<std::string>& channels;
 };
@@ -283,10 +296,15 @@ class GuidanceLaw {
   // overwrites the commands it owns. Sensors are measured at every evaluation too.
   virtual bool HasContinuousPart() const { return false; }
   virtual void EvaluateContinuous(const GuidanceContext& c, const RunMemory* m, Commands& out) const {
-    (void)c; (void)m; (void)out;
+    (void)c;
+    (void)m;
+    (void)out;
   }
   virtual Columns RecordColumns() const { return {}; }
-  virtual void Record(const RunMemory* m, double* out) const { (void)m; (void)out; }
+  virtual void Record(const RunMemory* m, double* out) const {
+    (void)m;
+    (void)out;
+  }
   // Tunable parameters: values a caller may change in ONE run's memory, after
   // AllocateMemory() and before the run starts, without touching the loaded (shared, immutable)
   // law; e.g. an optimiser's candidate gains, evaluated in parallel on one Scenario.
@@ -294,7 +312,9 @@ class GuidanceLaw {
   // them with "guidance[i].". SetTunable returns false for an unknown name.
   virtual std::vector<std::string> Tunables() const { return {}; }
   virtual bool SetTunable(RunMemory* m, const std::string& name, double v) const {
-    (void)m; (void)name; (void)v;
+    (void)m;
+    (void)name;
+    (void)v;
     return false;
   }
 };

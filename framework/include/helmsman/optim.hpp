@@ -21,48 +21,47 @@
 namespace helmsman {
 
 // Costs of a batch: f[i] = cost(x[i]); f has the size of x on return.
-using BatchEvaluator =
-    std::function<void(const std::vector<std::vector<double>>& x, std::vector<double>& f)>;
+using BatchEvaluator = std::function<void(const std::vector<std::vector<double>>& x, std::vector<double>& f)>;
 
 // Stopping rules every optimiser honours (0 = not used). Algorithm-specific settings (Box's
 // EP and KV, NLopt's population...) are parameters of the optimiser's own factory.
 struct OptimBudget {
-  long max_evaluations = 0;   // cost evaluations (batch elements)
-  long max_trials = 0;        // optimiser iterations/trials (BOXPLX's NTA); 0 = its default
-  double max_time_s = 0;      // wall time
+  long max_evaluations = 0;  // cost evaluations (batch elements)
+  long max_trials = 0;       // optimiser iterations/trials (BOXPLX's NTA); 0 = its default
+  double max_time_s = 0;     // wall time
 };
 struct OptimTolerances {
-  double ftol_rel = 0, ftol_abs = 0;   // on the change of the best cost
-  double xtol_rel = 0, xtol_abs = 0;   // on the change of the best point
+  double ftol_rel = 0, ftol_abs = 0;  // on the change of the best cost
+  double xtol_rel = 0, xtol_abs = 0;  // on the change of the best point
 };
 
 struct OptimProgress {
-  long trials = 0;            // iterations/trials so far (optimiser-defined)
-  long evaluations = 0;       // cost evaluations so far
+  long trials = 0;       // iterations/trials so far (optimiser-defined)
+  long evaluations = 0;  // cost evaluations so far
   double best_f = std::numeric_limits<double>::infinity();
   std::vector<double> best_x;
 };
 
 struct OptimProblem {
-  std::vector<std::string> names;      // one per coordinate (messages)
-  std::vector<double> lower, upper;    // explicit bounds
-  std::vector<double> start;           // feasible start point
-  BatchEvaluator evaluate;             // required
+  std::vector<std::string> names;    // one per coordinate (messages)
+  std::vector<double> lower, upper;  // explicit bounds
+  std::vector<double> start;         // feasible start point
+  BatchEvaluator evaluate;           // required
   // Implicit constraints (BOXPLX's KE): true if x is feasible. May be empty (no constraints).
   std::function<bool(const std::vector<double>& x)> feasible;
   OptimBudget budget;
   OptimTolerances tolerances;
-  std::function<void(const OptimProgress&)> progress;   // after every batch; may be empty
+  std::function<void(const OptimProgress&)> progress;  // after every batch; may be empty
 };
 
 struct OptimResult {
-  std::vector<double> x;      // best point found
+  std::vector<double> x;  // best point found
   double f = std::numeric_limits<double>::infinity();
   long evaluations = 0;
   long trials = 0;
-  int code = 0;               // the optimiser's own return code (BOXPLX's IER, nlopt_result)
-  std::string reason;         // human-readable termination reason
-  bool success = false;       // the code is a normal termination
+  int code = 0;          // the optimiser's own return code (BOXPLX's IER, nlopt_result)
+  std::string reason;    // human-readable termination reason
+  bool success = false;  // the code is a normal termination
 };
 
 class Optimizer {
@@ -72,7 +71,7 @@ class Optimizer {
   // (sizes, bounds, start outside the box where the method cannot repair it); exceptions
   // thrown by the evaluator propagate.
   virtual OptimResult Minimize(const OptimProblem& problem) const = 0;
-  virtual std::string Describe() const = 0;   // for best.json
+  virtual std::string Describe() const = 0;  // for best.json
 };
 
 // Checks sizes and bounds of a problem (lower < upper, finite, start given); ConfigError

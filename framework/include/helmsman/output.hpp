@@ -25,9 +25,9 @@ class OutputDir {
   OutputDir& operator=(const OutputDir&) = delete;
   ~OutputDir();
   const std::string& path() const { return path_; }
-  void Create();                                 // the directory and its missing parents
-  std::string File(const std::string& name);     // Create(), then path/name
-  void Keep() { keep_ = true; }                  // the command succeeded
+  void Create();                              // the directory and its missing parents
+  std::string File(const std::string& name);  // Create(), then path/name
+  void Keep() { keep_ = true; }               // the command succeeded
 
  private:
   std::string path_;

@@ -30,7 +30,7 @@
 #define HELMSMAN_STR2(x) #x
 #define HELMSMAN_STR(x) HELMSMAN_STR2(x)
 // Compiler, C++ standard and Eigen version: plugins must match the framework on these.
-#define HELMSMAN_BUILD_FINGERPRINT                                                         \
+#define HELMSMAN_BUILD_FINGERPRINT \
   "gcc-" HELMSMAN_STR(__GNUC__) "." HELMSMAN_STR(__GNUC_MINOR__) " cxx-" HELMSMAN_STR(   \
       __cplusplus) " eigen-" HELMSMAN_STR(EIGEN_WORLD_VERSION) "." HELMSMAN_STR(          \
       EIGEN_MAJOR_VERSION) "." HELMSMAN_STR(EIGEN_MINOR_VERSION) " ptr-" HELMSMAN_STR(     \
@@ -43,16 +43,16 @@ class Registry;
 
 // What every factory receives besides its parameters.
 struct BuildContext {
-  const Hull* hull = nullptr;   // the vessel's hull (null for scenario-level models)
-  std::string vessel;           // the vessel's name ("" for scenario-level models)
-  std::size_t vessel_index = 0; // its index in the scenario
+  const Hull* hull = nullptr;             // the vessel's hull (null for scenario-level models)
+  std::string vessel;                     // the vessel's name ("" for scenario-level models)
+  std::size_t vessel_index = 0;           // its index in the scenario
   std::vector<std::string> vessel_names;  // all vessels of the scenario, in order
-  double time_scale_s = 0;      // LUC: seconds per unit (scenario) T
-  double length_ft = 0;         // the scenario's length unit (first vessel's L), ft
-  double initial_u = 1.0;       // the vessel's initial surge speed (units of u1)
+  double time_scale_s = 0;                // LUC: seconds per unit (scenario) T
+  double length_ft = 0;                   // the scenario's length unit (first vessel's L), ft
+  double initial_u = 1.0;                 // the vessel's initial surge speed (units of u1)
   const ConfigNode* hull_data = nullptr;  // the vessel's hull file (component data sections)
-  double dt_T = 0;              // the integration step (scenario T); models whose inputs
-                                // change between evaluation times check themselves against it
+  double dt_T = 0;                        // the integration step (scenario T); models whose inputs
+                                          // change between evaluation times check themselves against it
   // Guidance laws: the vessel's sensor channels ("<sensor id>.<channel>", as GuidanceContext::
   // channels at run time), so that a law can reject a channel nobody provides at load.
   // Unset (not known) for other components and for contexts built by hand.
@@ -64,16 +64,44 @@ using Factory = std::function<std::unique_ptr<T>(const ConfigNode& params, const
 using HullFactory = std::function<std::unique_ptr<Hull>(const HullContext& ctx)>;
 
 // The interface names used in messages and in `helmsman plugins`.
-template <class T> const char* InterfaceName();
-template <> inline const char* InterfaceName<Hull>() { return "Hull"; }
-template <> inline const char* InterfaceName<Actuator>() { return "Actuator"; }
-template <> inline const char* InterfaceName<ForceModel>() { return "ForceModel"; }
-template <> inline const char* InterfaceName<InteractionModel>() { return "InteractionModel"; }
-template <> inline const char* InterfaceName<Sensor>() { return "Sensor"; }
-template <> inline const char* InterfaceName<GuidanceLaw>() { return "GuidanceLaw"; }
-template <> inline const char* InterfaceName<Event>() { return "Event"; }
-template <> inline const char* InterfaceName<Monitor>() { return "Monitor"; }
-template <> inline const char* InterfaceName<Optimizer>() { return "Optimizer"; }
+template <class T>
+const char* InterfaceName();
+template <>
+inline const char* InterfaceName<Hull>() {
+  return "Hull";
+}
+template <>
+inline const char* InterfaceName<Actuator>() {
+  return "Actuator";
+}
+template <>
+inline const char* InterfaceName<ForceModel>() {
+  return "ForceModel";
+}
+template <>
+inline const char* InterfaceName<InteractionModel>() {
+  return "InteractionModel";
+}
+template <>
+inline const char* InterfaceName<Sensor>() {
+  return "Sensor";
+}
+template <>
+inline const char* InterfaceName<GuidanceLaw>() {
+  return "GuidanceLaw";
+}
+template <>
+inline const char* InterfaceName<Event>() {
+  return "Event";
+}
+template <>
+inline const char* InterfaceName<Monitor>() {
+  return "Monitor";
+}
+template <>
+inline const char* InterfaceName<Optimizer>() {
+  return "Optimizer";
+}
 
 // Registry keyed by (interface, type name); the type name is the `type:` of the YAML.
 class Registry {
@@ -81,15 +109,14 @@ class Registry {
   struct Entry {
     std::string interface_name;
     std::string type_name;
-    std::string library;   // path of the library that registered it ("built-in" otherwise)
+    std::string library;  // path of the library that registered it ("built-in" otherwise)
     std::string summary;
     std::shared_ptr<void> factory;  // points at a Factory<T> (or HullFactory)
   };
 
   template <class T>
   void Add(const std::string& type_name, Factory<T> f, const std::string& summary = "") {
-    AddEntry(InterfaceName<T>(), type_name, summary,
-             std::make_shared<Factory<T>>(std::move(f)));
+    AddEntry(InterfaceName<T>(), type_name, summary, std::make_shared<Factory<T>>(std::move(f)));
   }
   void AddHull(const std::string& type_name, HullFactory f, const std::string& summary = "") {
     AddEntry("Hull", type_name, summary, std::make_shared<HullFactory>(std::move(f)));
@@ -118,8 +145,7 @@ class Registry {
  private:
   void AddEntry(const std::string& iface, const std::string& type, const std::string& summary,
                 std::shared_ptr<void> f);
-  const Entry& Find(const std::string& iface, const std::string& type,
-                    const ConfigNode& where) const;
+  const Entry& Find(const std::string& iface, const std::string& type, const ConfigNode& where) const;
   std::vector<Entry> entries_;
   std::map<std::pair<std::string, std::string>, std::size_t> index_;
   std::string current_library_ = "built-in";
@@ -186,12 +212,14 @@ void RegisterBuiltins(Registry& r);
 
 }  // namespace helmsman
 
-#define HELMSMAN_PLUGIN(name, version, register_fn)                                   \
-  extern "C" __attribute__((visibility("default"))) const helmsman::PluginManifest*   \
-  helmsman_plugin_manifest() {                                                        \
-    static const helmsman::PluginManifest m{HELMSMAN_PLUGIN_ABI_VERSION,              \
-                                            sizeof(helmsman::Registry),               \
-                                            HELMSMAN_BUILD_FINGERPRINT, name, version, \
-                                            &register_fn};                            \
-    return &m;                                                                        \
+#define HELMSMAN_PLUGIN(name, version, register_fn)                                 \
+  extern "C" __attribute__((visibility("default"))) const helmsman::PluginManifest* \
+  helmsman_plugin_manifest() {                                                      \
+    static const helmsman::PluginManifest m{HELMSMAN_PLUGIN_ABI_VERSION,            \
+                                            sizeof(helmsman::Registry),             \
+                                            HELMSMAN_BUILD_FINGERPRINT,             \
+                                            name,                                   \
+                                            version,                                \
+                                            &register_fn};                          \
+    return &m;                                                                      \
   }

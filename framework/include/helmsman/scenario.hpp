@@ -19,7 +19,7 @@ struct StateBlock {
 };
 
 struct ActuatorSlot {
-  std::string id;                     // "rudder_servo" or the YAML `id:`
+  std::string id;  // "rudder_servo" or the YAML `id:`
   std::string type;
   std::unique_ptr<Actuator> model;
   StateBlock states;
@@ -33,15 +33,15 @@ struct ForceSlot {
 struct SensorSlot {
   std::string id, type;
   std::unique_ptr<Sensor> model;
-  std::size_t channel_offset = 0;     // into the vessel's measurement vector
+  std::size_t channel_offset = 0;  // into the vessel's measurement vector
 };
 
 // The channels of one vessel, built at load from the components' declarations.
 struct ChannelLayout {
-  std::vector<ChannelSpec> commands;       // initial = the value until something sets it
-  std::vector<ChannelSpec> signals;        // initial = the value each evaluation starts from
-  std::vector<std::string> signal_writer;  // the component writing each signal ("" = none)
-  std::vector<std::string> command_readers;  // the components reading each command
+  std::vector<ChannelSpec> commands;                        // initial = the value until something sets it
+  std::vector<ChannelSpec> signals;                         // initial = the value each evaluation starts from
+  std::vector<std::string> signal_writer;                   // the component writing each signal ("" = none)
+  std::vector<std::string> command_readers;                 // the components reading each command
   std::size_t CommandIndex(const std::string& name) const;  // npos if absent
   std::size_t SignalIndex(const std::string& name) const;   // npos if absent
 };
@@ -55,10 +55,10 @@ struct Vessel {
   std::vector<ActuatorSlot> actuators;
   std::vector<ForceSlot> forces;
   std::vector<SensorSlot> sensors;
-  std::vector<std::string> channels;  // all sensor channel names, "<sensor>.<channel>"
-  ChannelLayout layout;               // command and signal channels
-  Commands initial_commands;          // the `commands:` values, else the declared initials
-  VesselSignals signal_defaults;      // what every evaluation starts from
+  std::vector<std::string> channels;          // all sensor channel names, "<sensor>.<channel>"
+  ChannelLayout layout;                       // command and signal channels
+  Commands initial_commands;                  // the `commands:` values, else the declared initials
+  VesselSignals signal_defaults;              // what every evaluation starts from
   std::vector<std::size_t> recorded_signals;  // signals with a writer: <vessel>.sig.<name>
   // The hull file's `equipment.approach_command`: the command that sets the approach speed
   // (e.g. propeller_rps), with a starting guess for tools that trim it ("" if none).
@@ -72,15 +72,15 @@ struct Vessel {
 struct InteractionSlot {
   std::string id, type;
   std::unique_ptr<InteractionModel> model;
-  std::size_t a = 0, b = 1;           // vessel indices (a = reference)
-  bool per_step = true;               // hold over each step (DSL DYNAMIC) or every stage
+  std::size_t a = 0, b = 1;  // vessel indices (a = reference)
+  bool per_step = true;      // hold over each step (DSL DYNAMIC) or every stage
 };
 
 struct GuidanceSlot {
   std::string id, type;
   std::unique_ptr<GuidanceLaw> model;
   std::size_t vessel = 0;
-  double period_T = 0.04;             // sample period; a multiple of dt
+  double period_T = 0.04;  // sample period; a multiple of dt
   int period_steps = 1;
 };
 
@@ -99,8 +99,8 @@ struct IntegratorConfig {
   std::string scheme = "rk4";
   double dt_T = 0.04;
   double t_end_T = 1.0;
-  int record_every = 1;               // record every n-th step (and the last)
-  double blowup_limit = 1e6;          // |state| above this is a blow-up
+  int record_every = 1;       // record every n-th step (and the last)
+  double blowup_limit = 1e6;  // |state| above this is a blow-up
 };
 
 class ScenarioData;
@@ -147,6 +147,7 @@ class Scenario {
   std::vector<std::string> state_names_;
   std::vector<double> initial_state_;
   std::vector<std::string> plugin_libraries_;
+
  public:
   const std::vector<double>& initial_state() const { return initial_state_; }
   friend class ScenarioData;
@@ -161,18 +162,18 @@ class ScenarioData {
 
   double T = 0;
   long step = 0;
-  std::vector<double> x;                       // the flat state vector
-  std::vector<Commands> held;                  // commands held since the last sample
-  std::vector<Commands> cmd;                   // held + events, this evaluation
-  std::vector<VesselSignals> signals;          // this evaluation
-  std::vector<Kinematics> kin;                 // this evaluation
+  std::vector<double> x;                          // the flat state vector
+  std::vector<Commands> held;                     // commands held since the last sample
+  std::vector<Commands> cmd;                      // held + events, this evaluation
+  std::vector<VesselSignals> signals;             // this evaluation
+  std::vector<Kinematics> kin;                    // this evaluation
   std::vector<std::vector<double>> measurements;  // per vessel
-  std::vector<PairForces> held_interaction;    // per interaction, per-step mode
+  std::vector<PairForces> held_interaction;       // per interaction, per-step mode
   std::vector<std::vector<std::unique_ptr<RunMemory>>> actuator_memory;  // [vessel][actuator]
   std::vector<std::vector<std::unique_ptr<RunMemory>>> force_memory;     // [vessel][force]
   std::vector<std::unique_ptr<RunMemory>> guidance_memory;
   std::vector<std::unique_ptr<RunMemory>> monitor_memory;
-  std::vector<Kinematics> kin_before_forces;   // per vessel with force models: the motion they see
+  std::vector<Kinematics> kin_before_forces;  // per vessel with force models: the motion they see
 
   // Evaluates every component at (T, x) and writes dx/dT. Fills signals/kin/cmd.
   void Derivatives(double T, const std::vector<double>& x, std::vector<double>& dxdT);

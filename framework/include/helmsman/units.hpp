@@ -8,7 +8,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr double kRadToDeg = 180.0 / kPi;
 constexpr double kFtPerM = 1.0 / 0.3048;
-constexpr double kMPerFt = 0.3048;          // international foot
+constexpr double kMPerFt = 0.3048;             // international foot
 constexpr double kMpsPerKt = 1852.0 / 3600.0;  // international knot, 0.514444 m/s
 constexpr double kKgPerLongTon = 1016.0469088;
 

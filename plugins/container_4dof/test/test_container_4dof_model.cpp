@@ -23,13 +23,19 @@ const double kPi = 3.14159265358979323846;
 const double kDeg = kPi / 180;
 
 // |a - b| <= rel |b|
-#define EXPECT_REL(a, b, rel) EXPECT_NEAR((a), (b), (rel) * std::abs(b))
+#define EXPECT_REL(a, b, rel) EXPECT_NEAR((a), (b), (rel)*std::abs(b))
 
 // The point of test (a): u = 7 m/s, v = 0.3 m/s, r = 0.005 rad/s, p = 0.01 rad/s,
 // phi = 0.05 rad, delta = 5 deg, n = 70 rpm, x = y = psi = 0; delta_c = 10 deg, n_c = 80 rpm.
 State PointState() {
   State s;
-  s.u = 7.0; s.v = 0.3; s.r = 0.005; s.p = 0.01; s.phi = 0.05; s.delta = 5 * kDeg; s.n = 70;
+  s.u = 7.0;
+  s.v = 0.3;
+  s.r = 0.005;
+  s.p = 0.01;
+  s.phi = 0.05;
+  s.delta = 5 * kDeg;
+  s.n = 70;
   return s;
 }
 Input PointInput() {
@@ -65,10 +71,10 @@ TEST(Container4Dof, PointCheckByHand) {
   // Step 1: speed and prime variables (L = 175 m, U = sqrt(u^2 + v^2)).
   const double U = std::sqrt(7.0 * 7.0 + 0.3 * 0.3);  // sqrt(49.09)
   EXPECT_REL(U, 7.0064256222413439, 1e-15);
-  const double u = 7.0 / U;           // u' = 0.99908289581766963
-  const double v = 0.3 / U;           // v' = 0.042817838392185843
-  const double r = 0.005 * 175 / U;   // r' = r L/U = 0.1248853619772087
-  const double p = 0.01 * 175 / U;    // p' = p L/U = 0.24977072395441741
+  const double u = 7.0 / U;                   // u' = 0.99908289581766963
+  const double v = 0.3 / U;                   // v' = 0.042817838392185843
+  const double r = 0.005 * 175 / U;           // r' = r L/U = 0.1248853619772087
+  const double p = 0.01 * 175 / U;            // p' = p L/U = 0.24977072395441741
   const double phi = 0.05, delta = 5 * kDeg;  // delta = 0.087266462599716474 rad
   EXPECT_REL(u, 0.99908289581766963, 1e-15);
   EXPECT_REL(v, 0.042817838392185843, 1e-15);
@@ -115,8 +121,8 @@ TEST(Container4Dof, PointCheckByHand) {
   EXPECT_REL(alphaR, 0.071195843557493976, 1e-13);
   // FN = -(6.13 1.8219/(1.8219 + 2.25)) (33.0376/175^2) (uR^2 + vR^2) sin(alphaR)
   //                                                                  = -1.819419925535003e-4
-  const double FN = -((6.13 * 1.8219) / (1.8219 + 2.25)) * (33.0376 / (175.0 * 175.0)) *
-                    (uR * uR + vR * vR) * std::sin(alphaR);
+  const double FN = -((6.13 * 1.8219) / (1.8219 + 2.25)) * (33.0376 / (175.0 * 175.0)) * (uR * uR + vR * vR) *
+                    std::sin(alphaR);
   EXPECT_REL(FN, -0.0001819419925535003, 1e-13);
   // T = 2 D^4/(U^2 L^2) KT n|n|  (rho cancels)                        = 6.1275580645199436e-4
   const double T = 2 * std::pow(6.533, 4) / (U * U * 175.0 * 175.0) * KT * (70.0 / 60) * (70.0 / 60);
@@ -138,59 +144,59 @@ TEST(Container4Dof, PointCheckByHand) {
 
   // Step 5: the force sums, term by term (values of the terms in the comments).
   const double cd = std::cos(delta), sd = std::sin(delta);
-  const double X = -0.0004226 * u * u                  // Xuu u^2         -4.218252e-4
-                   + (1 - 0.175) * T                   // (1-t) T          5.055235e-4
-                   - 0.00311 * v * r                   // Xvr v r         -1.663017e-5
-                   - 0.00386 * v * v                   // Xvv v^2         -7.076798e-6
-                   + 0.00020 * r * r                   // Xrr r^2          3.119271e-6
-                   - 0.00020 * phi * phi               // Xphiphi phi^2   -5.0e-7
-                   + 0.71 * FN * sd                    // cRX FN sin d    -1.125868e-5
-                   + (0.00792 + 0.007049) * v * r;     // (m+my) v r       8.004405e-5
+  const double X = -0.0004226 * u * u               // Xuu u^2         -4.218252e-4
+                   + (1 - 0.175) * T                // (1-t) T          5.055235e-4
+                   - 0.00311 * v * r                // Xvr v r         -1.663017e-5
+                   - 0.00386 * v * v                // Xvv v^2         -7.076798e-6
+                   + 0.00020 * r * r                // Xrr r^2          3.119271e-6
+                   - 0.00020 * phi * phi            // Xphiphi phi^2   -5.0e-7
+                   + 0.71 * FN * sd                 // cRX FN sin d    -1.125868e-5
+                   + (0.00792 + 0.007049) * v * r;  // (m+my) v r       8.004405e-5
   EXPECT_REL(X, 0.00013139600146703945, 1e-11);
-  const double Y = -0.0116 * v                         // -4.966869e-4
-                   + 0.00242 * r                       //  3.022226e-4
-                   + 0 * p                             //  Yp = 0
-                   - 0.000063 * phi                    // -3.15e-6
-                   - 0.109 * v * v * v                 // -8.556590e-6
-                   + 0.00177 * r * r * r               //  3.447529e-6
-                   + 0.0214 * v * v * r                //  4.899760e-6
-                   - 0.0405 * v * r * r                // -2.704599e-5
-                   + 0.04605 * v * v * phi             //  4.221328e-6
-                   + 0.00304 * v * phi * phi           //  3.254156e-7
-                   + 0.009325 * r * r * phi            //  7.271800e-6
-                   - 0.001368 * r * phi * phi          // -4.271079e-7
-                   + (1 + 0.237) * FN * cd             // (1+aH) FN cos d  -2.242058e-4
-                   - (0.00792 + 0.000238) * u * r;     // -(m+mx) u r      -1.017880e-3
+  const double Y = -0.0116 * v                      // -4.966869e-4
+                   + 0.00242 * r                    //  3.022226e-4
+                   + 0 * p                          //  Yp = 0
+                   - 0.000063 * phi                 // -3.15e-6
+                   - 0.109 * v * v * v              // -8.556590e-6
+                   + 0.00177 * r * r * r            //  3.447529e-6
+                   + 0.0214 * v * v * r             //  4.899760e-6
+                   - 0.0405 * v * r * r             // -2.704599e-5
+                   + 0.04605 * v * v * phi          //  4.221328e-6
+                   + 0.00304 * v * phi * phi        //  3.254156e-7
+                   + 0.009325 * r * r * phi         //  7.271800e-6
+                   - 0.001368 * r * phi * phi       // -4.271079e-7
+                   + (1 + 0.237) * FN * cd          // (1+aH) FN cos d  -2.242058e-4
+                   - (0.00792 + 0.000238) * u * r;  // -(m+mx) u r      -1.017880e-3
   EXPECT_REL(Y, -0.0014555644408999484, 1e-11);
-  const double K = 0.0003026 * v                       //  1.295668e-5
-                   - 0.000063 * r                      // -7.867778e-6
-                   - 0.0000075 * p                     // -1.873280e-6
-                   - 0.000021 * phi                    // -1.05e-6
-                   + 0.002843 * v * v * v              //  2.231778e-7
-                   - 0.0000462 * r * r * r             // -8.998634e-8
-                   - 0.000588 * v * v * r              // -1.346289e-7
-                   + 0.0010565 * v * r * r             //  7.055330e-7
-                   - 0.0012012 * v * v * phi           // -1.101120e-7
-                   - 0.0000793 * v * phi * phi         // -8.488636e-9
-                   - 0.000243 * r * r * phi            // -1.894957e-7
-                   + 0.00003569 * r * phi * phi        //  1.114290e-8
-                   - (1 + 0.237) * 0.033 * FN * cd     // -(1+aH) zR FN cos d  7.398792e-6
-                   + 0.000238 * 0.0313 * u * r         // mx lx u r            9.294678e-7
-                   - W * GM * phi;                     // -W GM phi           -2.373938e-5
+  const double K = 0.0003026 * v                    //  1.295668e-5
+                   - 0.000063 * r                   // -7.867778e-6
+                   - 0.0000075 * p                  // -1.873280e-6
+                   - 0.000021 * phi                 // -1.05e-6
+                   + 0.002843 * v * v * v           //  2.231778e-7
+                   - 0.0000462 * r * r * r          // -8.998634e-8
+                   - 0.000588 * v * v * r           // -1.346289e-7
+                   + 0.0010565 * v * r * r          //  7.055330e-7
+                   - 0.0012012 * v * v * phi        // -1.101120e-7
+                   - 0.0000793 * v * phi * phi      // -8.488636e-9
+                   - 0.000243 * r * r * phi         // -1.894957e-7
+                   + 0.00003569 * r * phi * phi     //  1.114290e-8
+                   - (1 + 0.237) * 0.033 * FN * cd  // -(1+aH) zR FN cos d  7.398792e-6
+                   + 0.000238 * 0.0313 * u * r      // mx lx u r            9.294678e-7
+                   - W * GM * phi;                  // -W GM phi           -2.373938e-5
   EXPECT_REL(K, -1.2838359735009113e-05, 1e-11);
-  const double N = -0.0038545 * v                      // -1.650414e-4
-                   - 0.00222 * r                       // -2.772455e-4
-                   + 0.000213 * p                      //  5.320116e-5
-                   - 0.0001424 * phi                   // -7.12e-6
-                   + 0.001492 * v * v * v              //  1.171232e-7
-                   - 0.00229 * r * r * r               // -4.460362e-6
-                   - 0.0424 * v * v * r                // -9.707935e-6
-                   + 0.00156 * v * r * r               //  1.041771e-6
-                   - 0.019058 * v * v * phi            // -1.747016e-6
-                   - 0.0053766 * v * phi * phi         // -5.755360e-7
-                   - 0.0038592 * r * r * phi           // -3.009472e-6
-                   + 0.0024195 * r * phi * phi         //  7.554003e-7
-                   + (-0.5 + 0.237 * -0.48) * FN * cd; // (xR + aH xH) FN cos d  1.112438e-4
+  const double N = -0.0038545 * v                       // -1.650414e-4
+                   - 0.00222 * r                        // -2.772455e-4
+                   + 0.000213 * p                       //  5.320116e-5
+                   - 0.0001424 * phi                    // -7.12e-6
+                   + 0.001492 * v * v * v               //  1.171232e-7
+                   - 0.00229 * r * r * r                // -4.460362e-6
+                   - 0.0424 * v * v * r                 // -9.707935e-6
+                   + 0.00156 * v * r * r                //  1.041771e-6
+                   - 0.019058 * v * v * phi             // -1.747016e-6
+                   - 0.0053766 * v * phi * phi          // -5.755360e-7
+                   - 0.0038592 * r * r * phi            // -3.009472e-6
+                   + 0.0024195 * r * phi * phi          //  7.554003e-7
+                   + (-0.5 + 0.237 * -0.48) * FN * cd;  // (xR + aH xH) FN cos d  1.112438e-4
   EXPECT_REL(N, -0.00030254793954967907, 1e-11);
   EXPECT_REL(t.X, X, 1e-11);
   EXPECT_REL(t.Y, Y, 1e-11);
@@ -202,8 +208,7 @@ TEST(Container4Dof, PointCheckByHand) {
   //   m22 = m + my = 0.014969, m32 = -my ly = -2.206337e-4, m42 = my alphay = 3.5245e-4,
   //   m33 = Ix + Jx = 2.1e-5,  m44 = Iz + Jz = 8.75e-4,     m11 = m + mx = 0.008158.
   Eigen::Matrix3d M;
-  M << 0.00792 + 0.007049, -0.007049 * 0.0313, 0.007049 * 0.05,
-      -0.007049 * 0.0313, 0.0000176 + 0.0000034, 0,
+  M << 0.00792 + 0.007049, -0.007049 * 0.0313, 0.007049 * 0.05, -0.007049 * 0.0313, 0.0000176 + 0.0000034, 0,
       0.007049 * 0.05, 0, 0.000456 + 0.000419;
   EXPECT_REL(M.determinant(), 2.2985240806877131e-10, 1e-12);
   EXPECT_REL(t.detM, M.determinant(), 1e-12);
@@ -215,20 +220,20 @@ TEST(Container4Dof, PointCheckByHand) {
   // Step 7: back to dimensional rates: udot = X U^2/L/m11, vdot = v'_dot U^2/L,
   // pdot = p'_dot U^2/L^2, rdot = r'_dot U^2/L^2; kinematics at psi = 0.
   Vector10 hand;
-  hand << X * (U * U / 175) / (0.00792 + 0.000238),   //  0.0045180749567589867 m/s^2
-      a(0) * U * U / 175,                             // -0.032933028117205235 m/s^2
-      a(2) * U * U / (175.0 * 175.0),                 // -0.00047844423443068159 rad/s^2
-      u * U,                                          //  7 m/s
-      std::cos(phi) * v * U,                          //  0.29962507811848987 m/s
-      std::cos(phi) * r * U / 175,                    //  0.0049937513019748308 rad/s
-      a(1) * U * U / (175.0 * 175.0),                 // -0.0029571371854454835 rad/s^2
-      p * U / 175,                                    //  0.01 rad/s
-      5 * kDeg,                                       //  0.087266462599716474 rad/s
-      (80.0 - 70.0) / 4.8428571428571425;             //  2.0648967551622373 rpm/s
-  const double python[10] = {0.0045180749567589867, -0.032933028117205235,
-                             -0.00047844423443068159, 7.0, 0.29962507811848987,
-                             0.0049937513019748308, -0.0029571371854454835,
-                             0.0099999999999999985, 0.087266462599716474, 2.0648967551622373};
+  hand << X * (U * U / 175) / (0.00792 + 0.000238),  //  0.0045180749567589867 m/s^2
+      a(0) * U * U / 175,                            // -0.032933028117205235 m/s^2
+      a(2) * U * U / (175.0 * 175.0),                // -0.00047844423443068159 rad/s^2
+      u * U,                                         //  7 m/s
+      std::cos(phi) * v * U,                         //  0.29962507811848987 m/s
+      std::cos(phi) * r * U / 175,                   //  0.0049937513019748308 rad/s
+      a(1) * U * U / (175.0 * 175.0),                // -0.0029571371854454835 rad/s^2
+      p * U / 175,                                   //  0.01 rad/s
+      5 * kDeg,                                      //  0.087266462599716474 rad/s
+      (80.0 - 70.0) / 4.8428571428571425;            //  2.0648967551622373 rpm/s
+  const double python[10] = {
+      0.0045180749567589867, -0.032933028117205235, -0.00047844423443068159, 7.0,
+      0.29962507811848987,   0.0049937513019748308, -0.0029571371854454835,  0.0099999999999999985,
+      0.087266462599716474,  2.0648967551622373};
   for (int i = 0; i < 10; ++i) {
     EXPECT_REL(hand(i), python[i], 1e-11) << "hand, element " << i;
     EXPECT_REL(xd(i), python[i], 1e-11) << "model, element " << i;
@@ -240,10 +245,17 @@ TEST(Container4Dof, PointCheckByHand) {
 TEST(Container4Dof, ClosedFormMassSolveMatchesEigen) {
   const Params P;
   State s;
-  s.u = 5.0; s.v = -0.8; s.r = -0.01; s.p = -0.02; s.phi = -0.1; s.psi = 1.0;
-  s.delta = -7 * kDeg; s.n = 100;
+  s.u = 5.0;
+  s.v = -0.8;
+  s.r = -0.01;
+  s.p = -0.02;
+  s.phi = -0.1;
+  s.psi = 1.0;
+  s.delta = -7 * kDeg;
+  s.n = 100;
   Input in;
-  in.delta_c = -10 * kDeg; in.n_c = 100;
+  in.delta_c = -10 * kDeg;
+  in.n_c = 100;
   const Terms t = ComputeTerms(P, s, in);
   const Vector10 xd = Derivatives(P, s, in);
   Eigen::Matrix3d M;
@@ -272,12 +284,12 @@ TEST(Container4Dof, RudderSaturationAndRate) {
   s.delta = 8 * kDeg;
   in.delta_c = 30 * kDeg;
   EXPECT_REL(Derivatives(P, s, in)(8), 2 * kDeg, 1e-13);  // 10 - 8 = 2 deg/s (< rate limit)
-  in.delta_c = -30 * kDeg;                                 // clipped to -10: -18 -> -5 deg/s
+  in.delta_c = -30 * kDeg;                                // clipped to -10: -18 -> -5 deg/s
   EXPECT_REL(Derivatives(P, s, in)(8), -5 * kDeg, 1e-15);
   s.delta = 0;
-  in.delta_c = 3 * kDeg;                                   // inside both limits: 3 deg/s
+  in.delta_c = 3 * kDeg;  // inside both limits: 3 deg/s
   EXPECT_REL(Derivatives(P, s, in)(8), 3 * kDeg, 1e-15);
-  in.delta_c = 9 * kDeg;                                   // rate limited: 5 deg/s
+  in.delta_c = 9 * kDeg;  // rate limited: 5 deg/s
   EXPECT_REL(Derivatives(P, s, in)(8), 5 * kDeg, 1e-15);
 }
 
@@ -302,7 +314,8 @@ TEST(Container4Dof, ShaftSaturationAndTimeConstant) {
 TEST(Container4Dof, ErrorsLikeContainerM) {
   const Params P;
   State s = PointState();
-  s.u = 0; s.v = 0;
+  s.u = 0;
+  s.v = 0;
   EXPECT_THROW(Derivatives(P, s, PointInput()), std::domain_error);
   s = PointState();
   s.n = 0;
@@ -338,18 +351,18 @@ TEST(Container4Dof, JacobianPhiAndPAnalytic) {
 
   // d/dphi
   const double dX = 2 * P.Xphiphi * phi;
-  const double dY = P.Yphi + P.Yvvphi * v * v + 2 * P.Yvphiphi * v * phi + P.Yrrphi * r * r +
-                    2 * P.Yrphiphi * r * phi;
+  const double dY =
+      P.Yphi + P.Yvvphi * v * v + 2 * P.Yvphiphi * v * phi + P.Yrrphi * r * r + 2 * P.Yrphiphi * r * phi;
   const double dK = P.Kphi + P.Kvvphi * v * v + 2 * P.Kvphiphi * v * phi + P.Krrphi * r * r +
                     2 * P.Krphiphi * r * phi - t.W * P.GM_m / L;
-  const double dN = P.Nphi + P.Nvvphi * v * v + 2 * P.Nvphiphi * v * phi + P.Nrrphi * r * r +
-                    2 * P.Nrphiphi * r * phi;
+  const double dN =
+      P.Nphi + P.Nvvphi * v * v + 2 * P.Nvphiphi * v * phi + P.Nrrphi * r * r + 2 * P.Nrphiphi * r * phi;
   Eigen::Vector3d a = M.lu().solve(Eigen::Vector3d(dY, dK, dN));
   Vector10 Jphi;
   Jphi << dX * U * U / L / t.m11, a(0) * U * U / L, a(2) * U * U / (L * L),
-      0,                                   // xdot: cos(psi) u - sin(psi) cos(phi) v, psi = 0
-      -std::sin(phi) * v * U,              // ydot = cos(phi) v U at psi = 0
-      -std::sin(phi) * r * U / L,          // psidot = cos(phi) r U/L
+      0,                           // xdot: cos(psi) u - sin(psi) cos(phi) v, psi = 0
+      -std::sin(phi) * v * U,      // ydot = cos(phi) v U at psi = 0
+      -std::sin(phi) * r * U / L,  // psidot = cos(phi) r U/L
       a(1) * U * U / (L * L), 0, 0, 0;
   // d/dp: p' = p L/U enters only Yp p', Kp p', Np p' and phidot = p.
   a = M.lu().solve(Eigen::Vector3d(P.Yp, P.Kp, P.Np) * L / U);
@@ -373,7 +386,11 @@ TEST(Container4Dof, JacobianUVRRichardson) {
   const Params P;
   const State s = PointState();
   const Input in = PointInput();
-  struct Var { int k; double h; const char* name; };
+  struct Var {
+    int k;
+    double h;
+    const char* name;
+  };
   const Var vars[] = {{0, 1e-3, "u"}, {1, 1e-4, "v"}, {2, 1e-6, "r"}};
   for (const Var& w : vars) {
     const Vector10 D1 = Column(P, s, in, w.k, w.h);
@@ -381,8 +398,7 @@ TEST(Container4Dof, JacobianUVRRichardson) {
     const Vector10 R = (4 * D2 - D1) / 3;
     const double scale = R.cwiseAbs().maxCoeff();
     ASSERT_GT(scale, 0);
-    for (int i = 0; i < 10; ++i)
-      EXPECT_NEAR(D1(i), R(i), 1e-6 * scale) << "d/d" << w.name << " row " << i;
+    for (int i = 0; i < 10; ++i) EXPECT_NEAR(D1(i), R(i), 1e-6 * scale) << "d/d" << w.name << " row " << i;
   }
   // Kinematic entries known exactly at psi = 0: d(xdot)/du = 1, d(ydot)/dv = cos(phi),
   // d(psidot)/dr = cos(phi).
@@ -406,7 +422,8 @@ TEST(Container4Dof, SteadyStraightRun) {
   EXPECT_NEAR(u70, 7.32958834585, 1e-9);
   EXPECT_NEAR(u80, 8.37667239526, 1e-9);
   State s;
-  s.u = u80; s.n = 80;
+  s.u = u80;
+  s.n = 80;
   Input in;
   in.n_c = 80;
   const Vector10 xd = Derivatives(P, s, in);
@@ -420,7 +437,8 @@ TEST(Container4Dof, TurningCircle10DegStarboard) {
   const int steps = 6000;
   const double u0 = SteadySurgeSpeed(P, 80);
   State s0;
-  s0.u = u0; s0.n = 80;
+  s0.u = u0;
+  s0.n = 80;
   Vector10 x = ToVector(s0);
   Input in;
   in.delta_c = 10 * kDeg;  // +10 deg: MSS convention, turns to starboard
@@ -448,9 +466,8 @@ TEST(Container4Dof, TurningCircle10DegStarboard) {
       "(%.4f deg/s), phi = %.4f deg, beta = %.3f deg, psi = %.2f deg\n"
       "[ turning ] advance = %.1f m (%.3f L), tactical diameter = %.1f m (%.3f L), "
       "steady diameter 2U/r = %.1f m (%.3f L); heel range %.3f..%.3f deg\n",
-      u0, U, r, r / kDeg, phi / kDeg, std::atan2(-x(1), x(0)) / kDeg, x(5) / kDeg, advance,
-      advance / P.L, tactical, tactical / P.L, steady_diameter, steady_diameter / P.L,
-      phi_min / kDeg, phi_max / kDeg);
+      u0, U, r, r / kDeg, phi / kDeg, std::atan2(-x(1), x(0)) / kDeg, x(5) / kDeg, advance, advance / P.L,
+      tactical, tactical / P.L, steady_diameter, steady_diameter / P.L, phi_min / kDeg, phi_max / kDeg);
 
   // Signs (MSS convention, z down, psi clockwise seen from above): positive rudder gives
   // r > 0, psi increasing, the ship moves to starboard (y > 0 at 180 deg of heading change);
@@ -462,7 +479,7 @@ TEST(Container4Dof, TurningCircle10DegStarboard) {
   EXPECT_GT(advance, 0);
   EXPECT_LT(phi, 0);
   EXPECT_LT(x(1), 0);
-  EXPECT_LT(U, u0);  // speed loss in the turn
+  EXPECT_LT(U, u0);                     // speed loss in the turn
   EXPECT_NEAR(x(8), 10 * kDeg, 1e-12);  // delta_dot = delta_c - delta: exponential approach
   EXPECT_NEAR(x(9), 80, 1e-9);
   // Steady: the yaw rate changes by less than 0.1 % over the last 100 s.

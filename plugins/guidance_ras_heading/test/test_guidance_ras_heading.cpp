@@ -67,7 +67,8 @@ TEST(Hdgras, ApproachStart) {
 
 // On station (B 0.2 L to starboard, abeam, headings equal): no correction at all.
 TEST(Hdgras, OnStationNoCorrection) {
-  auto o = Hdgras(Input(FromGeometry(0.3, 1, 2, 0.3, 1 - 0.2 * std::sin(0.3), 2 + 0.2 * std::cos(0.3)), 0.3, 1.99765, 0.7357));
+  auto o = Hdgras(Input(FromGeometry(0.3, 1, 2, 0.3, 1 - 0.2 * std::sin(0.3), 2 + 0.2 * std::cos(0.3)), 0.3,
+                        1.99765, 0.7357));
   EXPECT_NEAR(o.DA, 0.2, 1e-12);
   EXPECT_NEAR(o.AA1, -90 * kDeg, 1e-9);  // A abeam to port
   EXPECT_NEAR(o.PSIADC, 0.0, 1e-9);
@@ -230,9 +231,9 @@ TEST(Swtch, CounterLatchAt150) {
   k2.Call(0.02);  // N.GT.150 false -> settling, N = 1
   EXPECT_EQ(k2.s.set, kSettling);
   EXPECT_EQ(k2.s.N, 1);
-  k.Call(0.0);    // N = 151
+  k.Call(0.0);  // N = 151
   EXPECT_EQ(k.s.N, 151);
-  k.Call(0.02);   // latched: GO TO 1 -> turn, N = 152
+  k.Call(0.02);  // latched: GO TO 1 -> turn, N = 152
   EXPECT_EQ(k.s.set, kTurn);
   EXPECT_EQ(k.s.N, 152);
   EXPECT_DOUBLE_EQ(k.s.gains.RSENS, 1.99765);
@@ -257,7 +258,7 @@ TEST(Swtch, ResetWhenFarFromAlongside) {
 
 // Damping override: SWTCH increments N first and tests N.LT.150; SWTCHF tests N.LE.150 first.
 TEST(Swtch, DampingOverrideOrdering) {
-  Sched k;  // SWTCH
+  Sched k;                // SWTCH
   k.Call(0.0, 0.0, 2.5);  // N 1 -> 2 < 150, |BDOT2D| > 2 -> VFBG = 1.0
   EXPECT_EQ(k.s.N, 2);
   EXPECT_DOUBLE_EQ(k.s.gains.VFBG, 1.0);
@@ -337,12 +338,31 @@ class GeometryHull : public helmsman::Hull {
   void Derivatives(double, const double*, const helmsman::VesselSignals&, double*) const override {}
 };
 
-enum Col { kPSIADC, kPSIDIF, kPSIDES, kDA, kAA1, kAMDX, kAMDY, kSet, kN, kRSENS, kWTSENS, kRGN, kVFBG, kCmd, kXOFS, kDDUMB };
+enum Col {
+  kPSIADC,
+  kPSIDIF,
+  kPSIDES,
+  kDA,
+  kAA1,
+  kAMDX,
+  kAMDY,
+  kSet,
+  kN,
+  kRSENS,
+  kWTSENS,
+  kRGN,
+  kVFBG,
+  kCmd,
+  kXOFS,
+  kDDUMB
+};
 
 struct HdgrasPlugin : ::testing::Test {
-  GeometryHull hull{helmsman::LoadHullGeometry(std::string(HELMSMAN_SOURCE_DIR) + "/hulls/mariner/mariner.urdf")};
-  std::vector<std::string> channels{"other.X", "range_bearing.R1", "range_bearing.B1", "range_bearing.BB1",
-                                    "range_bearing.R2", "range_bearing.B2", "range_bearing.BB2"};
+  GeometryHull hull{
+      helmsman::LoadHullGeometry(std::string(HELMSMAN_SOURCE_DIR) + "/hulls/mariner/mariner.urdf")};
+  std::vector<std::string> channels{"other.X",           "range_bearing.R1", "range_bearing.B1",
+                                    "range_bearing.BB1", "range_bearing.R2", "range_bearing.B2",
+                                    "range_bearing.BB2"};
   helmsman::Kinematics ka, kb;
   std::vector<double> meas = std::vector<double>(7, 0.0);
 
@@ -580,7 +600,8 @@ TEST_F(HdgrasPlugin, ConfigErrors) {
   EXPECT_THROW(Make("{gains: {approach: {RSENSE: 1}}}"), helmsman::ConfigError);  // unknown key
   EXPECT_THROW(Make("{evaluate: sometimes}"), helmsman::ConfigError);
   EXPECT_NO_THROW(Make("{arcsin_guard: shrink, arcsin_shrink_factor: 0.9, mean_bearing: circular}"));
-  EXPECT_NO_THROW(Make("{schedule: swtchf, XOFS: 0.0, XOFSD: -0.1, offset_switch_s: 450, xofs_form: consistent}"));
+  EXPECT_NO_THROW(
+      Make("{schedule: swtchf, XOFS: 0.0, XOFSD: -0.1, offset_switch_s: 450, xofs_form: consistent}"));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -602,7 +623,7 @@ struct SimRun {
 };
 
 std::unique_ptr<SimRun> Simulate(const std::vector<std::string>& overrides = {},
-                              const std::string& file = "ras_alongside_calm.yaml") {
+                                 const std::string& file = "ras_alongside_calm.yaml") {
   auto r = std::make_unique<SimRun>();
   r->s = helmsman::Scenario::Load(std::string(HELMSMAN_RAS_TEST_DIR) + "/" + file, Host(), overrides);
   r->d = r->s->AllocateData();
@@ -628,9 +649,10 @@ TEST(RasHeadingEndToEnd, AlongsideStationKeepingCalm) {
     max_rud = std::max(max_rud, std::fabs(rud[i]));
     if (T[i] >= 20.0 - 1e-9) worst = std::max(worst, std::fabs(ady[i] - 0.2));
   }
-  std::printf("alongside calm: ADY(0) = %.4f, min ADY = %.4f, max |ADY-DD| for T >= 20 = %.6f L "
-              "(%.3f ft), ADX(end) = %.4f, gain set(end) = %g, max |rudder| = %.2f deg\n",
-              ady.front(), min_ady, worst, worst * 527.8, adx.back(), set.back(), max_rud);
+  std::printf(
+      "alongside calm: ADY(0) = %.4f, min ADY = %.4f, max |ADY-DD| for T >= 20 = %.6f L "
+      "(%.3f ft), ADX(end) = %.4f, gain set(end) = %g, max |rudder| = %.2f deg\n",
+      ady.front(), min_ady, worst, worst * 527.8, adx.back(), set.back(), max_rud);
   EXPECT_NEAR(ady.front(), 0.4, 1e-12);
   EXPECT_LT(worst, 0.005);
   EXPECT_GT(min_ady, 0.04744);  // never inside the 25 ft collision warning
@@ -675,15 +697,16 @@ TEST(RasHeadingEndToEnd, TurnPhaseExcursions) {
   auto relaxed = Simulate({"guidance[0].gains={fixed: {VFBG: 0.1}}"}, "ras_turn_phase_calm.yaml");
   const double wt = worst(*turn), wa = worst(*appr), wr = worst(*relaxed);
   const double yawA = turn->rec.Column("A.psi_deg").back();
-  std::printf("turn phase: max |ADY-DD| turn set %.5f L (%.2f ft), turn set VFBG 0.1 %.5f L (%.2f ft), "
-              "approach set %.5f L (%.2f ft); A's heading change %.2f deg\n",
-              wt, wt * 527.8, wr, wr * 527.8, wa, wa * 527.8, yawA);
+  std::printf(
+      "turn phase: max |ADY-DD| turn set %.5f L (%.2f ft), turn set VFBG 0.1 %.5f L (%.2f ft), "
+      "approach set %.5f L (%.2f ft); A's heading change %.2f deg\n",
+      wt, wt * 527.8, wr, wr * 527.8, wa, wa * 527.8, yawA);
   // Against the digest's CHECK run (SLOPES off): 0.0043 L and 0.1115 L. The digest's scratch
   // model is an independent reconstruction reported to 2-4 figures; we agree within 1.5 %,
   // asserted at 5 %.
   EXPECT_NEAR(wt, 0.0043, 0.05 * 0.0043);
   EXPECT_NEAR(wa, 0.1115, 0.05 * 0.1115);
-  EXPECT_GT(wr, wt);        // relaxing VFBG costs a little (thesis: 2.3 ft vs 2.0 ft, seed 1550)
+  EXPECT_GT(wr, wt);  // relaxing VFBG costs a little (thesis: 2.3 ft vs 2.0 ft, seed 1550)
   // Pinned (no interaction, deterministic) to the printed figures: 0.5 %, ten times their
   // rounding.
   EXPECT_NEAR(wt, 0.00424, 0.005 * 0.00424);
@@ -711,15 +734,16 @@ TEST(RasHeadingEndToEnd, ApproachBothSides) {
     asym = std::max(asym, std::fabs(ys[i] + yp[i]));
     collision = collision || (std::fabs(ys[i]) < 0.04744 && std::fabs(xs[i]) < 1.0);
   }
-  std::printf("approach: max |ADY-DD| for T >= 20 = %.6f L, overshoot %.5f L (%.2f ft), ADX(end) = %.4f, "
-              "set(end) %g, N(end) %g, max |ADY_stbd + ADY_port| = %.2e\n",
-              worst, overshoot, overshoot * 527.8, xs.back(), set.back(), N.back(), asym);
+  std::printf(
+      "approach: max |ADY-DD| for T >= 20 = %.6f L, overshoot %.5f L (%.2f ft), ADX(end) = %.4f, "
+      "set(end) %g, N(end) %g, max |ADY_stbd + ADY_port| = %.2e\n",
+      worst, overshoot, overshoot * 527.8, xs.back(), set.back(), N.back(), asym);
   EXPECT_LT(worst, 0.005);
   EXPECT_LT(overshoot, 0.02);
   EXPECT_FALSE(collision);
-  EXPECT_EQ(set.back(), 2.0);   // turn set
-  EXPECT_GT(N.back(), 150.0);   // latched
-  EXPECT_LT(asym, 1e-9);        // the mirrored approach is the exact mirror image
+  EXPECT_EQ(set.back(), 2.0);  // turn set
+  EXPECT_GT(N.back(), 150.0);  // latched
+  EXPECT_LT(asym, 1e-9);       // the mirrored approach is the exact mirror image
 }
 
 }  // namespace

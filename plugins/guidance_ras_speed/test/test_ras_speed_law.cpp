@@ -101,7 +101,9 @@ TEST(RasSpeedFactory, DefaultsFollowTheThesis) {
   EXPECT_TRUE(std::isnan(c->params().sw));
   EXPECT_FALSE(c->HasContinuousPart());
 
-  auto o = Make("{law: spdofc, reference: A, SW: 0.8, SPD01: 1.1, SPD02: 1.6, XOFSD: -0.1, upper_branch: literal, dead_zone_L: 0.002}");
+  auto o = Make(
+      "{law: spdofc, reference: A, SW: 0.8, SPD01: 1.1, SPD02: 1.6, XOFSD: -0.1, upper_branch: literal, "
+      "dead_zone_L: 0.002}");
   EXPECT_EQ(o->params().sw, 0.8);
   EXPECT_FALSE(o->params().sw_from_swcl);
   EXPECT_EQ(o->params().xofsd, -0.1);
@@ -125,7 +127,8 @@ TEST(RasSpeedFactory, Errors) {
   EXPECT_TRUE(has(ErrorOf("{law: spdctr, reference: A, SW: 0.7}"), "threshold is fixed at |ADX| = 1.0 L"));
   EXPECT_TRUE(has(ErrorOf("{law: spdrec, reference: A, SW: fast}"), "'fast' is neither a number nor swcl"));
   EXPECT_TRUE(has(ErrorOf("{law: spdrec, reference: A, SW: -0.5}"), "must be > 0"));
-  EXPECT_TRUE(has(ErrorOf("{law: spdrec, reference: A, SPD02: 2.5}"), "SWCL is valid for SPD02 - SPD01 in [0.1, 1.0]"));
+  EXPECT_TRUE(has(ErrorOf("{law: spdrec, reference: A, SPD02: 2.5}"),
+                  "SWCL is valid for SPD02 - SPD01 in [0.1, 1.0]"));
   EXPECT_TRUE(has(ErrorOf("{law: spdrec, reference: A, SPD02: 1.0}"), "must exceed SPD01"));
   BuildContext slow = Ctx();
   slow.initial_u = 0.9;
@@ -134,7 +137,8 @@ TEST(RasSpeedFactory, Errors) {
   EXPECT_TRUE(has(ErrorOf("{law: spdctr, reference: A, offset_switch_s: 10}"), "applies to law spdofc only"));
   EXPECT_TRUE(has(ErrorOf("{law: spdrec, reference: A, sensor: rb}"), "only with adx_source: sensor"));
   EXPECT_TRUE(has(ErrorOf("{law: spdrec, reference: A, adx_source: gps}"), "allowed: trans, sensor"));
-  EXPECT_TRUE(has(ErrorOf("{law: spdrec, reference: A, evaluate: sometimes}"), "allowed: per_stage, per_sample"));
+  EXPECT_TRUE(
+      has(ErrorOf("{law: spdrec, reference: A, evaluate: sometimes}"), "allowed: per_stage, per_sample"));
   EXPECT_TRUE(has(ErrorOf("{law: spdrec, reference: A, dead_zone_L: -0.1}"), "out of range"));
   EXPECT_TRUE(has(ErrorOf("{law: spdrec, reference: A, upper_branch: odd}"), "allowed: symmetric, literal"));
 }
@@ -251,7 +255,7 @@ TEST(RasSpeedLaw, V30OffsetSwitchesAtTheFirstSampleAfter450s) {
   // offset_switch_s is configurable; the switch is sticky.
   auto e = Make("{law: spdofc, reference: A, SW: 0.8, XOFSD: -0.1, offset_switch_s: 100}");
   auto m3 = e->AllocateMemory();
-  e->Update(w.Ctx(4.8), m3.get(), c);   // 100.07 s
+  e->Update(w.Ctx(4.8), m3.get(), c);  // 100.07 s
   EXPECT_DOUBLE_EQ(c[Speed()], 0.95);
   EXPECT_EQ(e->OffsetAt(4.79, -0.1), -0.1);
   EXPECT_EQ(e->OffsetAt(4.79, 0.0), 0.0);

@@ -106,8 +106,8 @@ TEST(RasSpeedScenario, SpdrecWithEngineSettlesInTheDeadZone) {
 
   // Settled: inside the dead zone, stationary, speed = SPD01 (seed line 1419).
   const double final_adx = adx.back();
-  std::cout << "[ measured ] SPDREC+SWCL+engine, per_stage: final ADX = " << final_adx << " L = "
-            << final_adx * kLft << " ft; min ADX after switch "
+  std::cout << "[ measured ] SPDREC+SWCL+engine, per_stage: final ADX = " << final_adx
+            << " L = " << final_adx * kLft << " ft; min ADX after switch "
             << *std::min_element(adx.begin() + i_switch, adx.end()) << ", max "
             << *std::max_element(adx.begin() + i_switch, adx.end()) << "; final u = " << u.back() << "\n";
   ::testing::Test::RecordProperty("final_ADX", std::to_string(final_adx));
@@ -163,14 +163,15 @@ TEST(RasSpeedScenario, PerSampleAndSensorOptions) {
   auto stage = Simulate("ras_speed_1d.yaml");
   auto sample = Simulate("ras_speed_1d.yaml", {"guidance[0].evaluate=per_sample"});
   const double a = stage->Col("ras_speed.ADX").back(), b = sample->Col("ras_speed.ADX").back();
-  std::cout << "[ measured ] SPDREC+SWCL+engine, per_sample: final ADX = " << b << " L (per_stage " << a << ")\n";
+  std::cout << "[ measured ] SPDREC+SWCL+engine, per_sample: final ADX = " << b << " L (per_stage " << a
+            << ")\n";
   EXPECT_LE(std::fabs(b), 0.001);
   EXPECT_NEAR(sample->Col("B.u").back(), 1.0, 1e-9);
 
   // adx_source: sensor with RBMEAS channels: equal headings, so -DA*cos(AA1) is exact.
-  auto sensed = Simulate("ras_speed_1d.yaml",
-                         {"vessels[1].sensors=[{type: ras_speed_test_rbmeas, id: rb, target: A}]",
-                          "guidance[0].adx_source=sensor", "guidance[0].sensor=rb"});
+  auto sensed =
+      Simulate("ras_speed_1d.yaml", {"vessels[1].sensors=[{type: ras_speed_test_rbmeas, id: rb, target: A}]",
+                                     "guidance[0].adx_source=sensor", "guidance[0].sensor=rb"});
   const auto s_adx = sensed->Col("ras_speed.ADX"), t_adx = stage->Col("ras_speed.ADX");
   ASSERT_EQ(s_adx.size(), t_adx.size());
   double worst = 0;
@@ -183,8 +184,8 @@ TEST(RasSpeedScenario, PerSampleAndSensorOptions) {
 // V30 end to end: SPDOFC with XOFSD = +0.1: XOFS switches at T = 21.60 and B moves up.
 
 TEST(RasSpeedScenario, V30OffsetStationAfter450s) {
-  auto r = Simulate("ras_speed_1d.yaml", {"guidance[0].law=spdofc", "guidance[0].XOFSD=0.1",
-                                          "time.t_end_T=45.0"});
+  auto r =
+      Simulate("ras_speed_1d.yaml", {"guidance[0].law=spdofc", "guidance[0].XOFSD=0.1", "time.t_end_T=45.0"});
   const auto T = r->Col("T");
   const auto xofs = r->Col("ras_speed.XOFS");
   const auto adx = r->Col("ras_speed.ADX");
@@ -192,8 +193,8 @@ TEST(RasSpeedScenario, V30OffsetStationAfter450s) {
   for (std::size_t i = 0; i < T.size(); ++i) {
     EXPECT_EQ(xofs[i], luc * T[i] > 450.0 ? 0.1 : 0.0) << "T = " << T[i];
   }
-  EXPECT_EQ(xofs[539], 0.0);   // T = 21.56, ATIME 449.48 s
-  EXPECT_EQ(xofs[540], 0.1);   // T = 21.60, ATIME 450.31 s
+  EXPECT_EQ(xofs[539], 0.0);  // T = 21.56, ATIME 449.48 s
+  EXPECT_EQ(xofs[540], 0.1);  // T = 21.60, ATIME 450.31 s
   EXPECT_NEAR(T[540], 21.6, 1e-12);
   // Settled alongside before the switch (as with spdrec), then on the new station.
   EXPECT_LE(std::fabs(adx[539]), 0.001);
@@ -207,17 +208,19 @@ TEST(RasSpeedScenario, V30OffsetStationAfter450s) {
 
 TEST(RasSpeedScenario, V24toV26ReferenceSpeedBias) {
   const double ds = 0.5;  // SPD02 - SPD01
-  const struct { const char* id; double e, thesis_ft; } cases[] = {
-      {"V24", 0.1, 84.48}, {"V25", 0.02, 16.0}, {"V26", 0.002, 1.6}};
+  const struct {
+    const char* id;
+    double e, thesis_ft;
+  } cases[] = {{"V24", 0.1, 84.48}, {"V25", 0.02, 16.0}, {"V26", 0.002, 1.6}};
   for (const auto& c : cases) {
-    auto r = Simulate("ras_speed_1d.yaml", {"vessels[0].actuators[0].speed=" + std::to_string(1.0 + c.e),
-                                            "time.t_end_T=80.0"});
+    auto r = Simulate("ras_speed_1d.yaml",
+                      {"vessels[0].actuators[0].speed=" + std::to_string(1.0 + c.e), "time.t_end_T=80.0"});
     const auto T = r->Col("T");
     const auto adx = r->Col("ras_speed.ADX");
     const double analytic = -c.e / ds;  // SPD01 - ADX*dS = 1 + e
-    std::cout << "[ measured ] " << c.id << " e = " << c.e << ": steady ADX = " << adx.back() << " L = "
-              << adx.back() * kLft << " ft; linear law -e/dS = " << analytic << " L = " << analytic * kLft
-              << " ft; thesis " << c.thesis_ft << " ft (ratio thesis/measured "
+    std::cout << "[ measured ] " << c.id << " e = " << c.e << ": steady ADX = " << adx.back()
+              << " L = " << adx.back() * kLft << " ft; linear law -e/dS = " << analytic
+              << " L = " << analytic * kLft << " ft; thesis " << c.thesis_ft << " ft (ratio thesis/measured "
               << c.thesis_ft / std::fabs(adx.back() * kLft) << ")\n";
     ::testing::Test::RecordProperty(std::string(c.id) + "_ADX", std::to_string(adx.back()));
     EXPECT_NEAR(adx.back(), analytic, kBiasRelTol * std::fabs(analytic)) << c.id;
@@ -242,9 +245,11 @@ TEST(RasSpeedScenario, ConfigErrorsNameFileAndLine) {
   };
   const std::string bad_ref = message({"guidance[0].reference=Z"});
   EXPECT_NE(bad_ref.find("ras_speed_1d.yaml"), std::string::npos) << bad_ref;
-  EXPECT_NE(bad_ref.find("guidance[0].reference: no vessel named 'Z'; vessels: A, B"), std::string::npos) << bad_ref;
+  EXPECT_NE(bad_ref.find("guidance[0].reference: no vessel named 'Z'; vessels: A, B"), std::string::npos)
+      << bad_ref;
   const std::string unknown = message({"guidance[0].SW0=0.7"});
-  EXPECT_NE(unknown.find("key 'SW0' is not a parameter; did you mean 'SW'? known keys:"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("key 'SW0' is not a parameter; did you mean 'SW'? known keys:"), std::string::npos)
+      << unknown;
   EXPECT_NE(unknown.find("upper_branch"), std::string::npos) << unknown;
   // adx_source sensor without the channels: a run-time ConfigError naming the channels.
   const std::string no_sensor = message({"guidance[0].adx_source=sensor"});

@@ -29,7 +29,7 @@ TEST(Spdctr, FarAsternIsApproachSpeed) {
 
 TEST(Spdctr, LinearPartHandValues) {
   // -ADX*(U02-U01)+U01 with dS = 0.5
-  EXPECT_DOUBLE_EQ(Spdctr(-1.0, 1.0, 1.5), 1.5);   // ADX = -1.0 is not < -1.0: linear, = U02 (continuous)
+  EXPECT_DOUBLE_EQ(Spdctr(-1.0, 1.0, 1.5), 1.5);  // ADX = -1.0 is not < -1.0: linear, = U02 (continuous)
   EXPECT_DOUBLE_EQ(Spdctr(-0.4, 1.0, 1.5), 1.2);
   EXPECT_DOUBLE_EQ(Spdctr(-0.1, 1.0, 1.5), 1.05);
   EXPECT_DOUBLE_EQ(Spdctr(0.3, 1.0, 1.5), 0.85);
@@ -71,12 +71,12 @@ TEST(Spdrec, BranchesWithExactSwitch) {
   // SW = 0.8, dS = 0.5: s = 0.4 exactly (0.8*0.5 is the double nearest 0.4).
   const double sw = 0.8, s = sw * 0.5;
   ASSERT_EQ(s, 0.4);
-  EXPECT_EQ(Spdrec(-1.1, 1.0, 1.5, sw), 1.5);           // e < -s: SPD02
+  EXPECT_EQ(Spdrec(-1.1, 1.0, 1.5, sw), 1.5);  // e < -s: SPD02
   EXPECT_EQ(Spdrec(Below(-0.4), 1.0, 1.5, sw), 1.5);
-  EXPECT_DOUBLE_EQ(Spdrec(-0.4, 1.0, 1.5, sw), 1.2);    // e = -s: linear (test is strict <)
+  EXPECT_DOUBLE_EQ(Spdrec(-0.4, 1.0, 1.5, sw), 1.2);  // e = -s: linear (test is strict <)
   EXPECT_DOUBLE_EQ(Spdrec(-0.2, 1.0, 1.5, sw), 1.1);
   EXPECT_DOUBLE_EQ(Spdrec(0.2, 1.0, 1.5, sw), 0.9);
-  EXPECT_DOUBLE_EQ(Spdrec(0.4, 1.0, 1.5, sw), 0.8);     // e = +s: |e| > s false: linear
+  EXPECT_DOUBLE_EQ(Spdrec(0.4, 1.0, 1.5, sw), 0.8);         // e = +s: |e| > s false: linear
   EXPECT_DOUBLE_EQ(Spdrec(Above(0.4), 1.0, 1.5, sw), 0.5);  // e > +s: upper branch
   EXPECT_DOUBLE_EQ(Spdrec(0.9, 1.0, 1.5, sw), 0.5);
 }
@@ -115,10 +115,14 @@ TEST(Spdrec, AbsTestEquivalentToSignedTestAfterTheFirst) {
   for (int i = -3000; i <= 3000; ++i) {
     const double adx = i * 0.0005;
     double ref;
-    if (adx < -s) ref = 1.5;
-    else if (adx > s) ref = 0.5;
-    else if (std::fabs(adx) < 0.001) ref = 1.0;
-    else ref = -adx * 0.5 + 1.0;
+    if (adx < -s)
+      ref = 1.5;
+    else if (adx > s)
+      ref = 0.5;
+    else if (std::fabs(adx) < 0.001)
+      ref = 1.0;
+    else
+      ref = -adx * 0.5 + 1.0;
     ASSERT_EQ(Spdrec(adx, 1.0, 1.5, sw), ref) << "ADX = " << adx;
   }
   // and Sprec is the same function
@@ -140,19 +144,19 @@ TEST(Spdofc, ZeroOffsetIsSpdrec) {
 TEST(Spdofc, OffsetShiftsEveryBranch) {
   const double sw = 0.8;  // s = 0.4
   // XOFS = +0.1 (station 0.1 L ahead of alongside, seed lines 7352-7353)
-  EXPECT_EQ(Spdofc(-0.35, 1.0, 1.5, sw, 0.1), 1.5);            // e = -0.45 < -0.4
-  EXPECT_DOUBLE_EQ(Spdofc(-0.2, 1.0, 1.5, sw, 0.1), 1.15);     // e = -0.3: linear
-  EXPECT_DOUBLE_EQ(Spdofc(0.0, 1.0, 1.5, sw, 0.1), 1.05);      // alongside is now 0.1 L astern of station
-  EXPECT_EQ(Spdofc(0.1, 1.0, 1.5, sw, 0.1), 1.0);              // on station: dead zone
+  EXPECT_EQ(Spdofc(-0.35, 1.0, 1.5, sw, 0.1), 1.5);         // e = -0.45 < -0.4
+  EXPECT_DOUBLE_EQ(Spdofc(-0.2, 1.0, 1.5, sw, 0.1), 1.15);  // e = -0.3: linear
+  EXPECT_DOUBLE_EQ(Spdofc(0.0, 1.0, 1.5, sw, 0.1), 1.05);   // alongside is now 0.1 L astern of station
+  EXPECT_EQ(Spdofc(0.1, 1.0, 1.5, sw, 0.1), 1.0);           // on station: dead zone
   EXPECT_EQ(Spdofc(0.1009, 1.0, 1.5, sw, 0.1), 1.0);
   EXPECT_EQ(Spdofc(0.0991, 1.0, 1.5, sw, 0.1), 1.0);
   EXPECT_DOUBLE_EQ(Spdofc(0.1011, 1.0, 1.5, sw, 0.1), 1.0 - (0.1011 - 0.1) * 0.5);
-  EXPECT_DOUBLE_EQ(Spdofc(0.3, 1.0, 1.5, sw, 0.1), 0.9);       // e = 0.2
-  EXPECT_DOUBLE_EQ(Spdofc(0.55, 1.0, 1.5, sw, 0.1), 0.5);      // e = 0.45 > 0.4: upper
+  EXPECT_DOUBLE_EQ(Spdofc(0.3, 1.0, 1.5, sw, 0.1), 0.9);   // e = 0.2
+  EXPECT_DOUBLE_EQ(Spdofc(0.55, 1.0, 1.5, sw, 0.1), 0.5);  // e = 0.45 > 0.4: upper
   // XOFS = -0.1 (station astern)
   EXPECT_EQ(Spdofc(-0.1, 1.0, 1.5, sw, -0.1), 1.0);
   EXPECT_DOUBLE_EQ(Spdofc(0.0, 1.0, 1.5, sw, -0.1), 0.95);
-  EXPECT_EQ(Spdofc(-0.55, 1.0, 1.5, sw, -0.1), 1.5);           // e = -0.45
+  EXPECT_EQ(Spdofc(-0.55, 1.0, 1.5, sw, -0.1), 1.5);  // e = -0.45
   // upper branch, literal vs symmetric, with dS = 0.3
   EXPECT_DOUBLE_EQ(Spdofc(0.6, 1.0, 1.3, sw, 0.1, kDeadZoneL, UpperBranch::kSymmetric), 0.7);
   EXPECT_DOUBLE_EQ(Spdofc(0.6, 1.0, 1.3, sw, 0.1, kDeadZoneL, UpperBranch::kLiteral), 0.3);
@@ -167,12 +171,12 @@ TEST(Spdofc, ExactEdgesWithOffset) {
   EXPECT_EQ(Spdofc(x - dz / 2, 1.0, 1.5, sw, x, dz), 1.0);
   EXPECT_DOUBLE_EQ(Spdofc(x + dz, 1.0, 1.5, sw, x, dz), 1.0 - dz * 0.5);  // |e| = dz: linear
   EXPECT_DOUBLE_EQ(Spdofc(x - dz, 1.0, 1.5, sw, x, dz), 1.0 + dz * 0.5);
-  EXPECT_DOUBLE_EQ(Spdofc(0.375, 1.0, 1.5, sw, x, dz), 0.875);            // e = +s: linear
-  EXPECT_DOUBLE_EQ(Spdofc(Above(0.375), 1.0, 1.5, sw, x, dz), 0.5);       // e just above +s: upper
+  EXPECT_DOUBLE_EQ(Spdofc(0.375, 1.0, 1.5, sw, x, dz), 0.875);       // e = +s: linear
+  EXPECT_DOUBLE_EQ(Spdofc(Above(0.375), 1.0, 1.5, sw, x, dz), 0.5);  // e just above +s: upper
   x = -0.125;
-  EXPECT_DOUBLE_EQ(Spdofc(-0.375, 1.0, 1.5, sw, x, dz), 1.125);           // e = -s: linear (the discontinuity)
-  EXPECT_EQ(Spdofc(Below(-0.375), 1.0, 1.5, sw, x, dz), 1.5);             // e just below -s: SPD02
-  EXPECT_EQ(Spdofc(-0.125, 1.0, 1.5, sw, x, dz), 1.0);                    // on station
+  EXPECT_DOUBLE_EQ(Spdofc(-0.375, 1.0, 1.5, sw, x, dz), 1.125);  // e = -s: linear (the discontinuity)
+  EXPECT_EQ(Spdofc(Below(-0.375), 1.0, 1.5, sw, x, dz), 1.5);    // e just below -s: SPD02
+  EXPECT_EQ(Spdofc(-0.125, 1.0, 1.5, sw, x, dz), 1.0);           // on station
 }
 
 // ---------------------------------------------------------------------------------------
@@ -227,7 +231,8 @@ TEST(Swcl, TableIII5IsTheLeastSquaresFitOfTableIII4) {
     std::ostringstream os;
     os.precision(7);
     for (int j = 0; j <= deg; ++j) os << (j ? " " : "") << c(j);
-    ::testing::Test::RecordProperty("fit_degree_" + std::to_string(deg), os.str() + " sse " + std::to_string(sse));
+    ::testing::Test::RecordProperty("fit_degree_" + std::to_string(deg),
+                                    os.str() + " sse " + std::to_string(sse));
     EXPECT_NEAR(sse, kTableIII5Sse[deg - 1], 6e-5 * kTableIII5Sse[deg - 1]) << "degree " << deg;
   }
 }

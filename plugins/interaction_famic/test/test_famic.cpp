@@ -73,8 +73,8 @@ struct Rms {
   int nz = 0, nw = 0;
 };
 Rms CompareWithSlopes(const hf::Params& p, int jmax, bool ship_b, bool keep_suspect) {
-  const hs::Table t = hs::LoadTables(kSl + "/slopes_Y_force.csv",
-                                     kSl + "/slopes_N_moment.csv", hs::Grid::kPhysical);
+  const hs::Table t =
+      hs::LoadTables(kSl + "/slopes_Y_force.csv", kSl + "/slopes_N_moment.csv", hs::Grid::kPhysical);
   std::set<std::tuple<char, int, int>> listed;
   for (const auto& u : hs::LoadUncertainCells(kSl + "/slopes_uncertain_cells.csv"))
     if (!(keep_suspect && u.category == "suspect-kept")) listed.insert({u.table, u.I, u.J});
@@ -162,17 +162,17 @@ TEST(FamicFamily, LateralRules) {
   const double off = 0.1;  // partner 52.78 ft ahead
   const hf::Curves cv = hf::EvaluateCurves(C(), off * kL / 250.0);
   auto fam = [&](double dy_ft) { return hf::FamilyValue(C(), p, off, dy_ft / kL); };
-  EXPECT_NEAR(fam(50).Y, cv.YY[0], 1e-9);          // on the 50-ft curve
-  EXPECT_NEAR(fam(20).Y, cv.YY[0], 1e-9);          // < 50 ft -> 50-ft curve
+  EXPECT_NEAR(fam(50).Y, cv.YY[0], 1e-9);  // on the 50-ft curve
+  EXPECT_NEAR(fam(20).Y, cv.YY[0], 1e-9);  // < 50 ft -> 50-ft curve
   EXPECT_NEAR(fam(0).N, cv.YN[0], 1e-9);
-  EXPECT_NEAR(fam(100).Y, cv.YY[5], 1e-9);         // on the 100-ft curve
+  EXPECT_NEAR(fam(100).Y, cv.YY[5], 1e-9);                     // on the 100-ft curve
   EXPECT_NEAR(fam(105).Y, 0.5 * (cv.YY[5] + cv.YY[6]), 1e-9);  // between curves
   EXPECT_NEAR(fam(127).N, cv.YN[7] + 0.7 * (cv.YN[8] - cv.YN[7]), 1e-9);
   EXPECT_NEAR(fam(150).Y, cv.YY[10], 1e-9);        // 150-ft curve
   EXPECT_NEAR(fam(175).Y, 0.5 * cv.YY[10], 1e-9);  // taper 150 -> 200 ft
   EXPECT_NEAR(fam(175).N, 0.5 * cv.YN[10], 1e-9);
   EXPECT_NEAR(fam(200).Y, 0.0, 1e-9);
-  EXPECT_EQ(fam(200.5).Y, 0.0);                    // > 200 ft: zero
+  EXPECT_EQ(fam(200.5).Y, 0.0);  // > 200 ft: zero
   EXPECT_EQ(fam(1e6).N, 0.0);
 }
 
@@ -221,13 +221,13 @@ TEST(FamicValidation, V41SpeedFactor) {
   ASSERT_NE(f0.YN2, 0.0);
   EXPECT_NEAR(fc.YY2 / f0.YY2, 2.25, 1e-12);  // "2.25 times" (seed 504, 5775)
   EXPECT_NEAR(fc.YN2 / f0.YN2, 2.25, 1e-12);
-  EXPECT_NEAR(fc.YY1 / f0.YY1, 1.0, 1e-12);   // SPDP1 = CDOT1^2 = 1
-  EXPECT_NEAR(fr.YY2 / f0.YY2, 1.0, 1e-12);   // recommended: CDOT1^2 = 1 (seed 5773)
+  EXPECT_NEAR(fc.YY1 / f0.YY1, 1.0, 1e-12);  // SPDP1 = CDOT1^2 = 1
+  EXPECT_NEAR(fr.YY2 / f0.YY2, 1.0, 1e-12);  // recommended: CDOT1^2 = 1 (seed 5773)
   const hf::Forces fr2 = hf::Evaluate(C(), ref, adx, ady, 1.2, 1.5);
   EXPECT_NEAR(fr2.YN2 / f0.YN2, 1.44, 1e-12);
   EXPECT_NEAR(fr2.YY1 / f0.YY1, 1.44, 1e-12);
-  std::printf("[ V41 ] FAMIC worst-case speed factor at CDOT2 = 1.5: YY2 x%.4f, YN2 x%.4f\n",
-              fc.YY2 / f0.YY2, fc.YN2 / f0.YN2);
+  std::printf("[ V41 ] FAMIC worst-case speed factor at CDOT2 = 1.5: YY2 x%.4f, YN2 x%.4f\n", fc.YY2 / f0.YY2,
+              fc.YN2 / f0.YN2);
   hf::Params len;
   len.xlp1 = 0.8;
   len.xlp2 = 1.3;
@@ -251,11 +251,14 @@ TEST(FamicValidation, AgreesWithSlopesOnTrustedCells) {
   const Rms b = CompareWithSlopes(p, 6, /*ship_b=*/true, /*keep_suspect=*/false);
   const Rms d = CompareWithSlopes(p, 6, false, /*keep_suspect=*/true);
   const Rms w11 = CompareWithSlopes(p, 11, false, false);
-  std::printf("[ FAMIC vs SLOPES ] DY <= 100 ft, trusted cells: Z RMS %.3f (n=%d), "
-              "W RMS %.3f (n=%d)  [1e-5]\n", a.z, a.nz, a.w, a.nw);
-  std::printf("                    with suspect-kept cells (digest's set): Z %.3f (n=%d), "
-              "W %.3f (n=%d); DY <= 150 ft: Z %.3f, W %.3f\n",
-              d.z, d.nz, d.w, d.nw, w11.z, w11.w);
+  std::printf(
+      "[ FAMIC vs SLOPES ] DY <= 100 ft, trusted cells: Z RMS %.3f (n=%d), "
+      "W RMS %.3f (n=%d)  [1e-5]\n",
+      a.z, a.nz, a.w, a.nw);
+  std::printf(
+      "                    with suspect-kept cells (digest's set): Z %.3f (n=%d), "
+      "W %.3f (n=%d); DY <= 150 ft: Z %.3f, W %.3f\n",
+      d.z, d.nz, d.w, d.nw, w11.z, w11.w);
   EXPECT_LT(a.z, 2.0);
   EXPECT_LT(a.w, 2.0);
   EXPECT_NEAR(a.z, 1.6, 0.05);  // the digest's reported values, to its rounding
@@ -269,8 +272,7 @@ TEST(FamicValidation, AgreesWithSlopesOnTrustedCells) {
   hf::Params wrong;
   wrong.x_scale_ft = kL / 2;
   const Rms n = CompareWithSlopes(wrong, 6, false, false);
-  std::printf("                    negative control x_scale_ft = 263.9: Z %.3f, W %.3f\n",
-              n.z, n.w);
+  std::printf("                    negative control x_scale_ft = 263.9: Z %.3f, W %.3f\n", n.z, n.w);
   EXPECT_GT(n.z, 2.5);
   EXPECT_GT(n.w, 2.5);
 }
@@ -279,8 +281,8 @@ TEST(FamicValidation, AgreesWithSlopesOnTrustedCells) {
 TEST(FamicValidation, V48SteadyAlongsideRudder) {
   const hf::Forces f = hf::Evaluate(C(), hf::Params{}, 0.0, 0.2, 1.0, 1.0);
   const double d = SteadyRudderDeg(f.YY2, f.YN2);
-  std::printf("[ V48 ] FAMIC steady alongside rudder: %.3f deg (YY2 %.3f, YN2 %.3f e-5)\n", d,
-              f.YY2 * 1e5, f.YN2 * 1e5);
+  std::printf("[ V48 ] FAMIC steady alongside rudder: %.3f deg (YY2 %.3f, YN2 %.3f e-5)\n", d, f.YY2 * 1e5,
+              f.YN2 * 1e5);
   EXPECT_GE(d, 8.0);  // the digest's band for the reconstruction, 8.4-9.7 deg, widened to 8-10
   EXPECT_LE(d, 10.0);
   // Pinned (a pure function of the coefficient file) to the printed 3 decimals: +-6e-4 deg,
@@ -295,39 +297,45 @@ TEST(FamicData, RaggedRowFromUnquotedComma) {
   // The digest's original file has the status "table only (code term lost, split ...)"
   // unquoted on 87 rows; such a row must be rejected, not mis-read (data/PROVENANCE.md).
   std::vector<std::string> lines = ReadLines(kCsv);
-  lines[1] = "Y50,YY(1),50,0,84.324,84.324,5625,,,table only (code term lost, split across "
-             "OCR lines or illegible),";
+  lines[1] =
+      "Y50,YY(1),50,0,84.324,84.324,5625,,,table only (code term lost, split across "
+      "OCR lines or illegible),";
   const std::string path = WriteTemp("ragged", lines);
-  EXPECT_EQ(ErrorOf(path),
-            path + ":2: field 12: ragged row: 12 fields, the header has 11; every row needs "
-                   "exactly one field per header column (quote fields that contain commas)");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ":2: field 12: ragged row: 12 fields, the header has 11; every row needs "
+                               "exactly one field per header column (quote fields that contain commas)");
 }
 
 TEST(FamicData, MissingColumnNaNAndStructure) {
   std::vector<std::string> lines = ReadLines(kCsv);
   lines[0].replace(lines[0].find("coefficient"), 11, "coef");
   std::string path = WriteTemp("missing_column", lines);
-  EXPECT_EQ(ErrorOf(path), path + ":1: coefficient: missing column; required columns: curve, "
-                                  "famic_array, dy_ft, power, coefficient (others are "
-                                  "documentation)");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ":1: coefficient: missing column; required columns: curve, "
+                               "famic_array, dy_ft, power, coefficient (others are "
+                               "documentation)");
   lines = ReadLines(kCsv);
   lines[2] = "Y50,YY(1),50,1,NaN,.364580E 2,5626,+0.364580E+02,5871,agree,";
   path = WriteTemp("nan", lines);
-  EXPECT_EQ(ErrorOf(path), path + ":3: coefficient: 'NaN' is not finite (NaN or infinity); "
-                                  "a cell must be a finite decimal number");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ":3: coefficient: 'NaN' is not finite (NaN or infinity); "
+                               "a cell must be a finite decimal number");
   lines = ReadLines(kCsv);
   lines[2] = "Y55,YY(1),50,1,36.458,.364580E 2,5626,+0.364580E+02,5871,agree,";
   path = WriteTemp("curve", lines);
-  EXPECT_EQ(ErrorOf(path), path + ":3: curve: 'Y55' is not a FAMIC curve; allowed: Y50, Y60, "
-                                  "..., Y150 and N50, N60, ..., N150");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ":3: curve: 'Y55' is not a FAMIC curve; allowed: Y50, Y60, "
+                               "..., Y150 and N50, N60, ..., N150");
   lines = ReadLines(kCsv);
   lines.erase(lines.begin() + 5);  // Y50 power 4 (line 6)
   path = WriteTemp("gap", lines);
-  EXPECT_EQ(ErrorOf(path), path + ":9: power: curve Y50 has no power 4; powers must run "
-                                  "0..order without gaps");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ":9: power: curve Y50 has no power 4; powers must run "
+                               "0..order without gaps");
   lines = ReadLines(kCsv);
   lines.push_back("Y50,YY(1),50,3,1.0,,,,,,");
   path = WriteTemp("dup", lines);
-  EXPECT_EQ(ErrorOf(path), path + ":324: power: power 3 of curve Y50 given twice (first on "
-                                  "line 5); one row per curve and power");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ":324: power: power 3 of curve Y50 given twice (first on "
+                               "line 5); one row per curve and power");
 }

@@ -157,10 +157,10 @@ TEST(SlopesLegacy, FixTruncationAtGridPoints) {
 
   // IBM 360: I = 11, K = 13, DELX = 0.1, DELK = -0.1, DELY = 0 (hand values from the CSV).
   hs::Forces f = hs::Evaluate(t, hs::Interp::kLegacy, 0.0, 0.2, hs::FixArithmetic::kIbm360);
-  EXPECT_NEAR(f.YY1 * 1e5, 43 + 0.1 * (48 - 43), 1e-12);      // Z(11,6)+0.1(Z(12,6)-Z(11,6))
-  EXPECT_NEAR(f.YN1 * 1e5, -22 + 0.1 * (-20 + 22), 1e-12);    // W(11,6)+0.1(W(12,6)-W(11,6))
-  EXPECT_NEAR(f.YY2 * 1e5, -(48 - 0.1 * (45 - 48)), 1e-12);   // -(Z(13,6)-0.1(Z(14,6)-Z(13,6)))
-  EXPECT_NEAR(f.YN2 * 1e5, -(-16 - 0.1 * (-10 + 16)), 1e-12); // -(W(13,6)-0.1(W(14,6)-W(13,6)))
+  EXPECT_NEAR(f.YY1 * 1e5, 43 + 0.1 * (48 - 43), 1e-12);       // Z(11,6)+0.1(Z(12,6)-Z(11,6))
+  EXPECT_NEAR(f.YN1 * 1e5, -22 + 0.1 * (-20 + 22), 1e-12);     // W(11,6)+0.1(W(12,6)-W(11,6))
+  EXPECT_NEAR(f.YY2 * 1e5, -(48 - 0.1 * (45 - 48)), 1e-12);    // -(Z(13,6)-0.1(Z(14,6)-Z(13,6)))
+  EXPECT_NEAR(f.YN2 * 1e5, -(-16 - 0.1 * (-10 + 16)), 1e-12);  // -(W(13,6)-0.1(W(14,6)-W(13,6)))
   // IEEE single: the exact node.
   f = hs::Evaluate(t, hs::Interp::kLegacy, 0.0, 0.2, hs::FixArithmetic::kIeeeSingle);
   EXPECT_NEAR(f.YY1 * 1e5, 48, 1e-12);
@@ -204,9 +204,9 @@ TEST(SlopesLegacy, InteriorPointUndividedIncrements) {
     EXPECT_EQ(hs::LegacyCell(t, 0.125, 0.205, fix).I, 13);
     EXPECT_EQ(hs::LegacyCell(t, 0.125, 0.205, fix).J, 6);
     const hs::Forces f = hs::Evaluate(t, hs::Interp::kLegacy, 0.125, 0.205, fix);
-    EXPECT_NEAR(f.YY1 * 1e5, 48 + 0.025 * (45 - 48) + 0.005 * (43 - 48), 1e-9);   // 47.9
-    EXPECT_NEAR(f.YY2 * 1e5, -(43 - 0.025 * (48 - 43) + 0.005 * (40 - 43)), 1e-9);  // -42.86
-    EXPECT_NEAR(f.YN1 * 1e5, -16 + 0.025 * (-10 + 16) + 0.005 * (-14 + 16), 1e-9);  // -15.84
+    EXPECT_NEAR(f.YY1 * 1e5, 48 + 0.025 * (45 - 48) + 0.005 * (43 - 48), 1e-9);        // 47.9
+    EXPECT_NEAR(f.YY2 * 1e5, -(43 - 0.025 * (48 - 43) + 0.005 * (40 - 43)), 1e-9);     // -42.86
+    EXPECT_NEAR(f.YN1 * 1e5, -16 + 0.025 * (-10 + 16) + 0.005 * (-14 + 16), 1e-9);     // -15.84
     EXPECT_NEAR(f.YN2 * 1e5, -(-22 - 0.025 * (-20 + 22) + 0.005 * (-19 + 22)), 1e-9);  // 22.035
   }
 }
@@ -303,15 +303,16 @@ TEST(SlopesValidation, V48SteadyAlongsideRudder) {
   const hs::Table c = Coded(), p = Physical();
   const double leg = SteadyRudderDeg(hs::Evaluate(c, hs::Interp::kLegacy, 0.0, 0.2));
   const double bil = SteadyRudderDeg(hs::Evaluate(c, hs::Interp::kBilinear, 0.0, 0.2));
-  const double leg_ieee = SteadyRudderDeg(
-      hs::Evaluate(c, hs::Interp::kLegacy, 0.0, 0.2, hs::FixArithmetic::kIeeeSingle));
+  const double leg_ieee =
+      SteadyRudderDeg(hs::Evaluate(c, hs::Interp::kLegacy, 0.0, 0.2, hs::FixArithmetic::kIeeeSingle));
   const double leg_p = SteadyRudderDeg(hs::Evaluate(p, hs::Interp::kLegacy, 0.0, 0.2));
   const double bil_p = SteadyRudderDeg(hs::Evaluate(p, hs::Interp::kBilinear, 0.0, 0.2));
-  std::printf("[ V48 ] steady alongside rudder (thesis 8.7 deg):\n"
-              "        coded grid:    legacy (IBM 360) %.3f deg, legacy (IEEE) %.3f deg,"
-              " bilinear %.3f deg\n"
-              "        physical grid: legacy (IBM 360) %.3f deg, bilinear %.3f deg\n",
-              leg, leg_ieee, bil, leg_p, bil_p);
+  std::printf(
+      "[ V48 ] steady alongside rudder (thesis 8.7 deg):\n"
+      "        coded grid:    legacy (IBM 360) %.3f deg, legacy (IEEE) %.3f deg,"
+      " bilinear %.3f deg\n"
+      "        physical grid: legacy (IBM 360) %.3f deg, bilinear %.3f deg\n",
+      leg, leg_ieee, bil, leg_p, bil_p);
   for (double d : {leg, bil, leg_ieee, leg_p, bil_p}) {
     EXPECT_GE(d, 8.0);
     EXPECT_LE(d, 10.0);
@@ -372,8 +373,9 @@ TEST(SlopesData, MissingColumn) {
     l = Join(v);
   }
   const std::string path = WriteTemp("missing_column", lines);
-  EXPECT_EQ(ErrorOf(path), path + ":1: J07_Y0.22: missing column; the header must be "
-                                  "I,X_norm,J01_Y0.10,...,J16_Y0.40 (23 rows x 16 DY columns)");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ":1: J07_Y0.22: missing column; the header must be "
+                               "I,X_norm,J01_Y0.10,...,J16_Y0.40 (23 rows x 16 DY columns)");
 }
 
 TEST(SlopesData, RaggedRow) {
@@ -382,8 +384,10 @@ TEST(SlopesData, RaggedRow) {
   v.pop_back();
   lines[5] = Join(v);
   const std::string path = WriteTemp("ragged", lines);
-  EXPECT_EQ(ErrorOf(path), path + ":6: J16_Y0.40: ragged row: 17 fields, the header has 18; "
-                                  "every row needs exactly one field per header column (quote fields that contain commas)");
+  EXPECT_EQ(ErrorOf(path),
+            path +
+                ":6: J16_Y0.40: ragged row: 17 fields, the header has 18; "
+                "every row needs exactly one field per header column (quote fields that contain commas)");
 }
 
 TEST(SlopesData, NaNAndNonNumericCells) {
@@ -392,44 +396,51 @@ TEST(SlopesData, NaNAndNonNumericCells) {
   v[4] = "nan";  // J03_Y0.14
   lines[5] = Join(v);
   std::string path = WriteTemp("nan", lines);
-  EXPECT_EQ(ErrorOf(path), path + ":6: J03_Y0.14: 'nan' is not finite (NaN or infinity); "
-                                  "a cell must be a finite decimal number");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ":6: J03_Y0.14: 'nan' is not finite (NaN or infinity); "
+                               "a cell must be a finite decimal number");
   lines = ReadLines(kY);
   v = Split(lines[10]);
   v[17] = "1O";  // letter O in J16_Y0.40, line 11
   lines[10] = Join(v);
   path = WriteTemp("nonnumeric", lines);
-  EXPECT_EQ(ErrorOf(path), path + ":11: J16_Y0.40: '1O' is not a number; "
-                                  "a cell must be a finite decimal number");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ":11: J16_Y0.40: '1O' is not a number; "
+                               "a cell must be a finite decimal number");
 }
 
 TEST(SlopesData, WrongRowAndColumnCounts) {
   std::vector<std::string> lines = ReadLines(kY);
   lines.pop_back();  // 22 rows
   std::string path = WriteTemp("rows22", lines);
-  EXPECT_EQ(ErrorOf(path), path + ":23: I: only 22 data rows; "
-                                  "a SLOPES table has exactly 23 rows (I = 1..23)");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ":23: I: only 22 data rows; "
+                               "a SLOPES table has exactly 23 rows (I = 1..23)");
   lines = ReadLines(kY);
   lines.push_back("24,1.2,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0");
   path = WriteTemp("rows24", lines);
-  EXPECT_EQ(ErrorOf(path), path + ":25: I: more than 23 data rows; "
-                                  "a SLOPES table has exactly 23 rows (I = 1..23)");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ":25: I: more than 23 data rows; "
+                               "a SLOPES table has exactly 23 rows (I = 1..23)");
   lines = ReadLines(kY);
   for (std::size_t i = 0; i < lines.size(); ++i) lines[i] += i == 0 ? ",J17_Y0.42" : ",0";
   path = WriteTemp("cols17", lines);
-  EXPECT_EQ(ErrorOf(path), path + ":1: J17_Y0.42: unexpected column; the header must be "
-                                  "I,X_norm,J01_Y0.10,...,J16_Y0.40 (23 rows x 16 DY columns)");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ":1: J17_Y0.42: unexpected column; the header must be "
+                               "I,X_norm,J01_Y0.10,...,J16_Y0.40 (23 rows x 16 DY columns)");
   lines = ReadLines(kY);
   auto v = Split(lines[3]);
   v[0] = "4";  // line 4 should be I = 3
   lines[3] = Join(v);
   path = WriteTemp("order", lines);
-  EXPECT_EQ(ErrorOf(path), path + ":4: I: row index 4 out of order; "
-                                  "rows must be I = 1..23 in order; expected 3");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ":4: I: row index 4 out of order; "
+                               "rows must be I = 1..23 in order; expected 3");
 }
 
 TEST(SlopesData, UnreadableFile) {
   const std::string path = ::testing::TempDir() + "helmsman_slopes_does_not_exist.csv";
-  EXPECT_EQ(ErrorOf(path), path + ": cannot be opened for reading; "
-                                  "give a readable CSV file");
+  EXPECT_EQ(ErrorOf(path), path +
+                               ": cannot be opened for reading; "
+                               "give a readable CSV file");
 }

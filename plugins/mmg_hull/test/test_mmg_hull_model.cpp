@@ -34,17 +34,17 @@ TEST(MmgHull, MassesAndMassMatrixByHand) {
   // (1/2) rho L^2 d = 0.5 * 1025 * 49 * 0.46 = 11551.75 kg
   const double s = 0.5 * 1025.0 * 49.0 * 0.46;
   ExpectRel(s, 11551.75, "mass scale");
-  ExpectRel(h.m_x, 0.022 * 11551.75, "m_x");          // = 254.1385 kg
-  ExpectRel(h.m_y, 0.223 * 11551.75, "m_y");          // = 2576.04025 kg
-  ExpectRel(h.J_z, 0.011 * 11551.75 * 49.0, "J_z");   // = 6226.39325 kg m^2
-  ExpectRel(h.I_zG, 3351.75 * 1.75 * 1.75, "I_zG");   // m (0.25 L)^2 = 10264.734375 kg m^2
+  ExpectRel(h.m_x, 0.022 * 11551.75, "m_x");         // = 254.1385 kg
+  ExpectRel(h.m_y, 0.223 * 11551.75, "m_y");         // = 2576.04025 kg
+  ExpectRel(h.J_z, 0.011 * 11551.75 * 49.0, "J_z");  // = 6226.39325 kg m^2
+  ExpectRel(h.I_zG, 3351.75 * 1.75 * 1.75, "I_zG");  // m (0.25 L)^2 = 10264.734375 kg m^2
   // m' = m / ((1/2) rho L^2 d) = 0.29015 (the paper's m' = 0.29)
   EXPECT_NEAR(h.m / s, 0.2902, 1e-4);
 
   const Eigen::Matrix3d M = mmg::MassMatrix(p);
-  ExpectRel(M(0, 0), 3351.75 + 254.1385, "M00");                // m + m_x = 3605.8885
-  ExpectRel(M(1, 1), 3351.75 + 2576.04025, "M11");              // m + m_y = 5927.79025
-  ExpectRel(M(1, 2), 0.25 * 3351.75, "M12");                    // x_G m = 837.9375
+  ExpectRel(M(0, 0), 3351.75 + 254.1385, "M00");    // m + m_x = 3605.8885
+  ExpectRel(M(1, 1), 3351.75 + 2576.04025, "M11");  // m + m_y = 5927.79025
+  ExpectRel(M(1, 2), 0.25 * 3351.75, "M12");        // x_G m = 837.9375
   ExpectRel(M(2, 1), 0.25 * 3351.75, "M21");
   // I_zG + x_G^2 m + J_z = 10264.734375 + 209.484375 + 6226.39325 = 16700.612
   ExpectRel(M(2, 2), 10264.734375 + 0.0625 * 3351.75 + 6226.39325, "M22");
@@ -75,8 +75,8 @@ TEST(MmgHull, ForcesByHand) {
   // X_H' = -0.022 - 0.040 v'^2 + 0.002 v'r' + 0.011 r'^2 + 0.771 v'^4
   //      = -0.022 - 8.24742268041237e-05 - 1.154639175257732e-05
   //        + 0.00017781443298969075 + 3.2777128281432662e-06
-  const double XHp = -0.022 - 8.24742268041237e-05 - 1.154639175257732e-05 +
-                     0.00017781443298969075 + 3.2777128281432662e-06;
+  const double XHp =
+      -0.022 - 8.24742268041237e-05 - 1.154639175257732e-05 + 0.00017781443298969075 + 3.2777128281432662e-06;
   ExpectRel(XHp, -0.021912928472738864, "X_H'");
   // Y_H' = -0.315 v' + 0.083 r' - 1.607 v'^3 + 0.379 v'^2 r' - 0.391 v' r'^2 + 0.008 r'^3
   const double YHp = 0.014303413189374743 + 0.010552740397494258 + 0.00015045383731189795 +
@@ -138,7 +138,7 @@ TEST(MmgHull, AccelerationsByHand) {
   // det = 5927.79025 * 16700.612 - 837.9375^2
   const double m22 = 10264.734375 + 209.484375 + 6226.39325;
   const double det = 5927.79025 * m22 - 837.9375 * 837.9375;
-  const double dv = (m22 * bY - 837.9375 * bN) / det;    // = -0.006980368242841438
+  const double dv = (m22 * bY - 837.9375 * bN) / det;         // = -0.006980368242841438
   const double dr = (5927.79025 * bN - 837.9375 * bY) / det;  // = 0.0015142296648096485
   ExpectRel(dv, -0.006980368242841438, "dv hand");
   ExpectRel(dr, 0.0015142296648096485, "dr hand");
@@ -152,8 +152,7 @@ TEST(MmgHull, AccelerationsByHand) {
   const mmg::HullMasses h = mmg::Masses(p);
   EXPECT_NEAR((h.m + h.m_x) * a(0) - (h.m + h.m_y) * kV * kR - p.x_G * h.m * kR * kR, X, 1e-11);
   EXPECT_NEAR((h.m + h.m_y) * a(1) + (h.m + h.m_x) * kU * kR + p.x_G * h.m * a(2), Y, 1e-11);
-  EXPECT_NEAR((h.I_zG + p.x_G * p.x_G * h.m + h.J_z) * a(2) + p.x_G * h.m * (a(1) + kU * kR),
-              N, 1e-11);
+  EXPECT_NEAR((h.I_zG + p.x_G * p.x_G * h.m + h.J_z) * a(2) + p.x_G * h.m * (a(1) + kU * kR), N, 1e-11);
 }
 
 // Analytic Jacobian vs central finite differences.
@@ -164,8 +163,8 @@ TEST(MmgHull, AccelerationsByHand) {
 // be off by O(|J_ij|) ~ 10-1000.
 TEST(MmgHull, JacobianMatchesCentralDifferences) {
   const mmg::HullParams p;
-  const double states[][3] = {{1.1, -0.05, 0.02},  {1.179, 0.0, 0.0},   {0.8, 0.3, -0.1},
-                              {0.5, -0.4, 0.15},   {1.0, 0.2, 0.05},    {0.2, 0.1, -0.03}};
+  const double states[][3] = {{1.1, -0.05, 0.02}, {1.179, 0.0, 0.0}, {0.8, 0.3, -0.1},
+                              {0.5, -0.4, 0.15},  {1.0, 0.2, 0.05},  {0.2, 0.1, -0.03}};
   const double h = 1e-5;
   for (const auto& s : states) {
     const Eigen::Matrix3d J = mmg::HullForcesJacobian(p, s[0], s[1], s[2]);
@@ -179,8 +178,7 @@ TEST(MmgHull, JacobianMatchesCentralDifferences) {
                             (fp.N_H - fm.N_H) / (2 * h)};
       for (int i = 0; i < 3; ++i)
         EXPECT_NEAR(J(i, j), fd[i], 1e-6 * (1.0 + std::fabs(J(i, j))))
-            << "state (" << s[0] << ", " << s[1] << ", " << s[2] << ") d F" << i << " / d x"
-            << j;
+            << "state (" << s[0] << ", " << s[1] << ", " << s[2] << ") d F" << i << " / d x" << j;
     }
   }
   // One entry by hand at straight run: dX_H/du = -2 R_0' (1/2) rho L d u

@@ -49,8 +49,7 @@ TEST(MmgPropeller, StateByHand) {
   // X_P = (1 - t_P) T = 0.78 * T = 31.887174937946707 N
   const double XP = 0.78 * T;
 
-  const mmg::PropellerStateResult s =
-      mmg::PropellerState(mmg::PropellerParams{}, 1.1, -0.05, 0.02, 10.0);
+  const mmg::PropellerStateResult s = mmg::PropellerState(mmg::PropellerParams{}, 1.1, -0.05, 0.02, 10.0);
   ExpectRel(s.beta_P, betaP, "beta_P fn");
   ExpectRel(s.w_P, 1.0 - omw, "w_P fn");
   ExpectRel(s.J_P, J, "J_P fn");
@@ -65,13 +64,11 @@ TEST(MmgPropeller, StateByHand) {
 TEST(MmgPropeller, NegativeBetaPBranch) {
   // u = 1.1, v_m = +0.1, r = 0: beta = atan2(-0.1, 1.1) = -0.09065988720074511 = beta_P
   // 1 - w_P = 0.6 [1 + (1 - exp(-2 * 0.09065988720074511)) * 0.1] = 0.6099498857827976
-  const mmg::PropellerStateResult s =
-      mmg::PropellerState(mmg::PropellerParams{}, 1.1, 0.1, 0.0, 10.0);
+  const mmg::PropellerStateResult s = mmg::PropellerState(mmg::PropellerParams{}, 1.1, 0.1, 0.0, 10.0);
   ExpectRel(s.beta_P, -0.09065988720074511, "beta_P");
   ExpectRel(1.0 - s.w_P, 0.6099498857827976, "1-w_P");
   // Straight run: w_P = w_P0 exactly.
-  EXPECT_EQ(mmg::PropellerState(mmg::PropellerParams{}, 1.179, 0.0, 0.0, 12.0).w_P,
-            1.0 - (1.0 - 0.40));
+  EXPECT_EQ(mmg::PropellerState(mmg::PropellerParams{}, 1.179, 0.0, 0.0, 12.0).w_P, 1.0 - (1.0 - 0.40));
 }
 
 TEST(MmgPropeller, ZeroRpsAndZeroSpeedAreFinite) {

@@ -84,8 +84,8 @@ TEST(MmgRudder, ForcesByHand) {
   ExpectRel(f.N_R, 39.98111225728058, "N_R fn");
 
   // The J-free form gives the same numbers (n_P = 10 rps).
-  const mmg::RudderForcesResult g = mmg::RudderForcesFromRps(
-      mmg::RudderParams{}, 1.1, -0.05, 0.02, 10.0 * kDeg, 1.0 - omw, 10.0, KT);
+  const mmg::RudderForcesResult g =
+      mmg::RudderForcesFromRps(mmg::RudderParams{}, 1.1, -0.05, 0.02, 10.0 * kDeg, 1.0 - omw, 10.0, KT);
   ExpectRel(g.u_R, uR, "u_R rps form");
   ExpectRel(g.N_R, f.N_R, "N_R rps form");
 }
@@ -110,8 +110,8 @@ TEST(MmgRudder, PositiveRudderTurnsToStarboard) {
   EXPECT_LT(f.Y_R, 0.0);
   EXPECT_LT(f.X_R, 0.0);
   // Mirror: -10 deg gives exactly the opposite Y_R, N_R at straight run.
-  const mmg::RudderForcesResult m = mmg::RudderForces(mmg::RudderParams{}, 1.1, 0.0, 0.0,
-                                                      -10.0 * kDeg, ps.w_P, ps.J_P, ps.K_T);
+  const mmg::RudderForcesResult m =
+      mmg::RudderForces(mmg::RudderParams{}, 1.1, 0.0, 0.0, -10.0 * kDeg, ps.w_P, ps.J_P, ps.K_T);
   EXPECT_DOUBLE_EQ(m.N_R, -f.N_R);
   EXPECT_DOUBLE_EQ(m.Y_R, -f.Y_R);
   EXPECT_DOUBLE_EQ(m.X_R, f.X_R);
@@ -133,8 +133,7 @@ TEST(MmgRudder, StoppedPropellerAndZeroSpeed) {
   const mmg::RudderParams p;
   const mmg::PropellerParams pp;
   const mmg::PropellerStateResult s0 = mmg::PropellerState(pp, 1.0, 0.0, 0.0, 0.0);
-  const mmg::RudderForcesResult a =
-      mmg::RudderForces(p, 1.0, 0.0, 0.0, 20.0 * kDeg, s0.w_P, s0.J_P, s0.K_T);
+  const mmg::RudderForcesResult a = mmg::RudderForces(p, 1.0, 0.0, 0.0, 20.0 * kDeg, s0.w_P, s0.J_P, s0.K_T);
   ExpectRel(a.u_R, 1.09 * 1.0 * 0.6, "u_R stopped");
   const mmg::RudderForcesResult b =
       mmg::RudderForcesFromRps(p, 1.0, 0.0, 0.0, 20.0 * kDeg, s0.w_P, 0.0, s0.K_T);
@@ -143,8 +142,7 @@ TEST(MmgRudder, StoppedPropellerAndZeroSpeed) {
   const mmg::PropellerStateResult sb = mmg::PropellerState(pp, 0.0, 0.0, 0.0, 10.0);
   const mmg::RudderForcesResult c =
       mmg::RudderForcesFromRps(p, 0.0, 0.0, 0.0, 20.0 * kDeg, sb.w_P, 10.0, sb.K_T);
-  ExpectRel(c.u_R, 1.09 * std::sqrt(0.216 / 0.345) * 0.5 * std::sqrt(8 * 0.2931 / kPi) * 2.16,
-            "bollard u_R");
+  ExpectRel(c.u_R, 1.09 * std::sqrt(0.216 / 0.345) * 0.5 * std::sqrt(8 * 0.2931 / kPi) * 2.16, "bollard u_R");
   EXPECT_GT(c.N_R, 0.0);
   // Approach to J -> 0 at fixed u (n -> infinity): u_R grows like n, never NaN.
   double prev = 0.0;
@@ -165,8 +163,7 @@ TEST(MmgRudder, StoppedPropellerAndZeroSpeed) {
         mmg::RudderForcesFromRps(p, 0.0, 0.0, 0.3, 0.5, 0.4, 0.0, 0.0),
         mmg::RudderForcesFromRps(p, -0.5, 0.2, -0.1, -0.6, 0.4, 3.0, 0.34)}) {
     EXPECT_TRUE(std::isfinite(f.u_R) && std::isfinite(f.v_R) && std::isfinite(f.alpha_R) &&
-                std::isfinite(f.F_N) && std::isfinite(f.X_R) && std::isfinite(f.Y_R) &&
-                std::isfinite(f.N_R));
+                std::isfinite(f.F_N) && std::isfinite(f.X_R) && std::isfinite(f.Y_R) && std::isfinite(f.N_R));
   }
 }
 
@@ -198,8 +195,7 @@ TEST(MmgRudder, ChainDerivativesAreSmoothAtGeneralState) {
   const mmg::PropellerParams pp;
   auto forces = [&](const double x[4]) {
     const mmg::PropellerStateResult s = mmg::PropellerState(pp, x[0], x[1], x[2], 10.0);
-    const mmg::RudderForcesResult f =
-        mmg::RudderForces(p, x[0], x[1], x[2], x[3], s.w_P, s.J_P, s.K_T);
+    const mmg::RudderForcesResult f = mmg::RudderForces(p, x[0], x[1], x[2], x[3], s.w_P, s.J_P, s.K_T);
     return Eigen::Vector3d(f.X_R, f.Y_R, f.N_R);
   };
   const double x0[4] = {1.1, -0.05, 0.02, 10.0 * kDeg};
@@ -262,11 +258,12 @@ TEST(MmgStraightRun, ApproachRpsBalancesSurge) {
     (X(mid) > 0.0 ? hi : lo) = mid;
   }
   const double n = 0.5 * (lo + hi);
-  std::printf("approach (self-propulsion) rps at U0 = 1.179 m/s: n_P = %.10f rps "
-              "(J_P = %.6f); X at 17.95 rps = %+.4f N\n",
-              n, mmg::PropellerState(pp, u, 0.0, 0.0, n).J_P, X(17.95));
+  std::printf(
+      "approach (self-propulsion) rps at U0 = 1.179 m/s: n_P = %.10f rps "
+      "(J_P = %.6f); X at 17.95 rps = %+.4f N\n",
+      n, mmg::PropellerState(pp, u, 0.0, 0.0, n).J_P, X(17.95));
   EXPECT_NEAR(n, 11.85159031587916, 1e-9);  // bisection converged to ~4e-14; closed form
-  EXPECT_GT(n, 8.0);   // plausible model-scale range: J_P between ~0.2 and ~0.4
+  EXPECT_GT(n, 8.0);                        // plausible model-scale range: J_P between ~0.2 and ~0.4
   EXPECT_LT(n, 16.0);
   EXPECT_NEAR(X(17.95), 83.13644039328253, 1e-9);
   // And the accelerations vanish there.

@@ -68,16 +68,17 @@ std::string ErrorOf(const std::string& yaml) {
 }
 
 const char* kHeader =
-    "conventions:\n"                              // line 1
-    "  speed: instantaneous\n"                    // 2
-    "  surge_variable: du\n"                      // 3
-    "  u0: 1.0\n"                                 // 4
-    "  coefficient_scale: 1.0e-5\n"               // 5
-    "  force_denominator: half_rho_U2\n"          // 6
-    "  rigid_body_coriolis: in_coefficients\n"    // 7
-    "mass: {m: 798, xG: -0.023, Iz: 39.2, Xudot: -42, Yvdot: -748, Yrdot: -9.354, Nvdot: 4.646, Nrdot: -43.8}\n"  // 8
-    "terms:\n"                                    // 9
-    "  Yv: -1160\n";                              // 10
+    "conventions:\n"                            // line 1
+    "  speed: instantaneous\n"                  // 2
+    "  surge_variable: du\n"                    // 3
+    "  u0: 1.0\n"                               // 4
+    "  coefficient_scale: 1.0e-5\n"             // 5
+    "  force_denominator: half_rho_U2\n"        // 6
+    "  rigid_body_coriolis: in_coefficients\n"  // 7
+    "mass: {m: 798, xG: -0.023, Iz: 39.2, Xudot: -42, Yvdot: -748, Yrdot: -9.354, Nvdot: 4.646, Nrdot: "
+    "-43.8}\n"        // 8
+    "terms:\n"        // 9
+    "  Yv: -1160\n";  // 10
 
 // mariner.m (cybergalactic/MSS VESSELS/mariner.m) transcribed in its own dimensional form:
 // x = [du (m/s), v (m/s), r (rad/s)], delta (rad); returns d/dt of x. Independent of the plugin.
@@ -89,12 +90,12 @@ void MarinerM(const double* x, double delta, double* xdot) {
   const double Xudot = -42e-5, Yvdot = -748e-5, Nvdot = 4.646e-5, Yrdot = -9.354e-5, Nrdot = -43.8e-5;
   const double Xu = -184e-5, Xuu = -110e-5, Xuuu = -215e-5, Xvv = -899e-5, Xrr = 18e-5, Xdd = -95e-5,
                Xudd = -190e-5, Xrv = 798e-5, Xvd = 93e-5, Xuvd = 93e-5;
-  const double Yv = -1160e-5, Yr = -499e-5, Yvvv = -8078e-5, Yvvr = 15356e-5, Yvu = -1160e-5,
-               Yru = -499e-5, Yd = 278e-5, Yddd = -90e-5, Yud = 556e-5, Yuud = 278e-5, Yvdd = -4e-5,
-               Yvvd = 1190e-5, Y0 = -4e-5, Y0u = -8e-5, Y0uu = -4e-5;
-  const double Nv = -264e-5, Nr = -166e-5, Nvvv = 1636e-5, Nvvr = -5483e-5, Nvu = -264e-5,
-               Nru = -166e-5, Nd = -139e-5, Nddd = 45e-5, Nud = -278e-5, Nuud = -139e-5, Nvdd = 13e-5,
-               Nvvd = -489e-5, N0 = 3e-5, N0u = 6e-5, N0uu = 3e-5;
+  const double Yv = -1160e-5, Yr = -499e-5, Yvvv = -8078e-5, Yvvr = 15356e-5, Yvu = -1160e-5, Yru = -499e-5,
+               Yd = 278e-5, Yddd = -90e-5, Yud = 556e-5, Yuud = 278e-5, Yvdd = -4e-5, Yvvd = 1190e-5,
+               Y0 = -4e-5, Y0u = -8e-5, Y0uu = -4e-5;
+  const double Nv = -264e-5, Nr = -166e-5, Nvvv = 1636e-5, Nvvr = -5483e-5, Nvu = -264e-5, Nru = -166e-5,
+               Nd = -139e-5, Nddd = 45e-5, Nud = -278e-5, Nuud = -139e-5, Nvdd = 13e-5, Nvvd = -489e-5,
+               N0 = 3e-5, N0u = 6e-5, N0uu = 3e-5;
   const double m11 = m - Xudot, m22 = m - Yvdot, m23 = m * xG - Yrdot, m32 = m * xG - Nvdot, m33 = Iz - Nrdot;
   const double X = Xu * u + Xuu * u * u + Xuuu * u * u * u + Xvv * v * v + Xrr * r * r + Xrv * r * v +
                    Xdd * d * d + Xudd * u * d * d + Xvd * v * d + Xuvd * u * v * d;
@@ -137,7 +138,9 @@ TurnResult Turn(const Hull& h, const StandaloneChannels& ch, double delta_cmd, d
     f(T + 0.5 * dT, t, k3);
     for (int j = 0; j < 6; ++j) t[j] = x[j] + dT * k3[j];
     f(T + dT, t, k4);
-    psi_prev = x[2]; x_prev = x[0]; y_prev = x[1];
+    psi_prev = x[2];
+    x_prev = x[0];
+    y_prev = x[1];
     for (int j = 0; j < 6; ++j) x[j] += dT / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
     const double a = std::fabs(x[2]), ap = std::fabs(psi_prev);
     if (ap < kPi / 2 && a >= kPi / 2) x_at_90 = x_prev + (x[0] - x_prev) * (kPi / 2 - ap) / (a - ap);
@@ -159,17 +162,26 @@ TEST(NonlinearTermNames, ParsesMonomials) {
   Term t;
   std::string why;
   ASSERT_TRUE(ParseTermName("Yvvr", t, why));
-  EXPECT_EQ(t.force, 1); EXPECT_EQ(t.pv, 2); EXPECT_EQ(t.pr, 1); EXPECT_EQ(t.pu, 0); EXPECT_EQ(t.pd, 0);
+  EXPECT_EQ(t.force, 1);
+  EXPECT_EQ(t.pv, 2);
+  EXPECT_EQ(t.pr, 1);
+  EXPECT_EQ(t.pu, 0);
+  EXPECT_EQ(t.pd, 0);
   ASSERT_TRUE(ParseTermName("Xuuu", t, why));
-  EXPECT_EQ(t.force, 0); EXPECT_EQ(t.pu, 3);
+  EXPECT_EQ(t.force, 0);
+  EXPECT_EQ(t.pu, 3);
   ASSERT_TRUE(ParseTermName("N0", t, why));
-  EXPECT_EQ(t.force, 2); EXPECT_EQ(t.pu + t.pv + t.pr + t.pd, 0);
+  EXPECT_EQ(t.force, 2);
+  EXPECT_EQ(t.pu + t.pv + t.pr + t.pd, 0);
   ASSERT_TRUE(ParseTermName("Y0uu", t, why));
   EXPECT_EQ(t.pu, 2);
   ASSERT_TRUE(ParseTermName("Xuvd", t, why));
-  EXPECT_EQ(t.pu, 1); EXPECT_EQ(t.pv, 1); EXPECT_EQ(t.pd, 1);
+  EXPECT_EQ(t.pu, 1);
+  EXPECT_EQ(t.pv, 1);
+  EXPECT_EQ(t.pd, 1);
   ASSERT_TRUE(ParseTermName("Nrrv", t, why));  // order does not matter
-  EXPECT_EQ(t.pr, 2); EXPECT_EQ(t.pv, 1);
+  EXPECT_EQ(t.pr, 2);
+  EXPECT_EQ(t.pv, 1);
   for (const char* bad : {"Zv", "X", "Xq", "Yu0", "Xudot", "Nvdot", "yv", "Y v"}) {
     EXPECT_FALSE(ParseTermName(bad, t, why)) << bad;
     EXPECT_FALSE(why.empty());
@@ -219,11 +231,11 @@ TEST(NonlinearMariner, LoadsAllTermsOfMarinerM) {
   Loaded l = LoadNonlinear(kMariner);
   const Expansion& e = l.hull->expansion();
   EXPECT_EQ(e.terms().size(), 10u + 15u + 15u);
-  EXPECT_NEAR(e.M()[0], 840e-5, 1e-15);                 // m - Xudot
-  EXPECT_NEAR(e.M()[4], 1546e-5, 1e-15);                // m - Yvdot
+  EXPECT_NEAR(e.M()[0], 840e-5, 1e-15);   // m - Xudot
+  EXPECT_NEAR(e.M()[4], 1546e-5, 1e-15);  // m - Yvdot
   EXPECT_NEAR(e.M()[5], 798e-5 * -0.023 + 9.354e-5, 1e-15);
   EXPECT_NEAR(e.M()[7], 798e-5 * -0.023 - 4.646e-5, 1e-15);
-  EXPECT_NEAR(e.M()[8], 83e-5, 1e-15);                  // Iz - Nrdot
+  EXPECT_NEAR(e.M()[8], 83e-5, 1e-15);  // Iz - Nrdot
   EXPECT_NEAR(l.hull->geometry().rudder_upper_rad, 40 * kPi / 180, 1e-9);
   EXPECT_NEAR(l.hull->geometry().rudder_max_rate_rad_s, 5 * kPi / 180, 1e-9);
   EXPECT_NEAR(l.hull->geometry().FrameSpacingL("fore_sensor", "aft_sensor"), 1.0, 1e-9);
@@ -233,8 +245,12 @@ TEST(NonlinearMariner, LoadsAllTermsOfMarinerM) {
 TEST(NonlinearMariner, MatchesMarinerMTranscription) {
   Loaded l = LoadNonlinear(kMariner);
   const double U0 = 7.7175, L = 160.93;
-  const double states[][4] = {{0, 0, 0, 0},          {0, 0, 0, 0.3},       {-1.2, 0.4, 0.004, -0.5},
-                              {0.5, -0.8, -0.01, 0.6}, {-3.0, 1.5, 0.012, 0.1}, {0.2, 0.05, -0.002, -0.7}};
+  const double states[][4] = {{0, 0, 0, 0},
+                              {0, 0, 0, 0.3},
+                              {-1.2, 0.4, 0.004, -0.5},
+                              {0.5, -0.8, -0.01, 0.6},
+                              {-3.0, 1.5, 0.012, 0.1},
+                              {0.2, 0.05, -0.002, -0.7}};
   for (const auto& s : states) {
     double ref[3];
     MarinerM(s, s[3], ref);
@@ -278,7 +294,8 @@ TEST(NonlinearMariner, HandComputedAtOperatingPoint) {
 TEST(NonlinearMariner, ForceJacobianMatchesFiniteDifferences) {
   Loaded l = LoadNonlinear(kMariner);
   const Expansion& e = l.hull->expansion();
-  const double pts[][4] = {{0.05, 0.1, 0.2, 0.3}, {-0.2, -0.15, 0.4, -0.6}, {0, 0, 0, 0}, {-0.4, 0.3, -0.3, 0.7}};
+  const double pts[][4] = {
+      {0.05, 0.1, 0.2, 0.3}, {-0.2, -0.15, 0.4, -0.6}, {0, 0, 0, 0}, {-0.4, 0.3, -0.3, 0.7}};
   for (const auto& q : pts) {
     Expansion::Primes p{1.0, q[0], q[1], q[2], 1.0 + q[0]};
     const auto J = e.ForceJacobian(p, q[3]);
@@ -288,8 +305,17 @@ TEST(NonlinearMariner, ForceJacobianMatchesFiniteDifferences) {
       double dp = q[3], dm = q[3];
       double* vp[3] = {&pp.u, &pp.v, &pp.r};
       double* vm[3] = {&pm.u, &pm.v, &pm.r};
-      if (k < 3) { *vp[k] += h; *vm[k] -= h; } else { dp += h; dm -= h; }
-      if (k == 0) { pp.u_total += h; pm.u_total -= h; }
+      if (k < 3) {
+        *vp[k] += h;
+        *vm[k] -= h;
+      } else {
+        dp += h;
+        dm -= h;
+      }
+      if (k == 0) {
+        pp.u_total += h;
+        pm.u_total -= h;
+      }
       const auto fp = e.Forces(pp, dp), fm = e.Forces(pm, dm);
       for (int i = 0; i < 3; ++i) EXPECT_NEAR(J[i][k], (fp[i] - fm[i]) / (2 * h), 1e-9) << i << "," << k;
     }
@@ -319,7 +345,8 @@ TEST(NonlinearTermNames, ExplicitCoriolisJacobian) {
   const auto J = e.ForceJacobian(p, 0.1);
   const double h = 1e-6;
   Expansion::Primes pp = p, pm = p;
-  pp.r += h; pm.r -= h;
+  pp.r += h;
+  pm.r -= h;
   auto fp = e.Forces(pp, 0.1), fm = e.Forces(pm, 0.1);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(J[i][2], (fp[i] - fm[i]) / (2 * h), 1e-9);
   // Y = Yv v + Yr r - m u r
@@ -346,14 +373,21 @@ TEST(NonlinearLinearLimit, EqualsLinear3DofOnThesisCoefficients) {
     for (int variant = 0; variant < 4; ++variant) {
       VesselSignals s = ch.MakeSignals();
       s[slot("rudder_rad")] = 0.2 - 0.1 * variant;
-      if (variant >= 1) { s.X = 1e-4; s.Y = -2e-4; s.N = 3e-5; }
+      if (variant >= 1) {
+        s.X = 1e-4;
+        s.Y = -2e-4;
+        s.N = 3e-5;
+      }
       if (variant >= 2) {
         s[slot("rudder_equivalent_X")] = 0.01;
         s[slot("rudder_equivalent_Y")] = -0.03;
         s[slot("rudder_equivalent_N")] = 0.02;
         s[slot("surge_speed_offset")] = 0.05;
       }
-      if (variant == 3) { s[slot("surge_speed_set")] = 1.0; s[slot("surge_speed_u")] = 0.7; }
+      if (variant == 3) {
+        s[slot("surge_speed_set")] = 1.0;
+        s[slot("surge_speed_u")] = 0.7;
+      }
       double a[6], b[6];
       lin->Derivatives(0, x, s, a);
       nl.hull->Derivatives(0, x, s, b);
@@ -376,9 +410,10 @@ TEST(NonlinearMariner, TurningCircle35DegConverges) {
     const double d = sign * 35 * kPi / 180;
     TurnResult a = Turn(*l.hull, l.ch, d, rate, 0.05, 400);
     TurnResult b = Turn(*l.hull, l.ch, d, rate, 0.025, 400);
-    std::printf("delta %+.0f deg: steady D/L %.4f (dT/2: %.4f), tactical %.4f, advance %.4f, U/U0 %.4f, r' %.4f\n",
-                d * 180 / kPi, a.diameter_L, b.diameter_L, b.tactical_L, b.advance_L, b.speed_ratio,
-                b.r_ss / b.speed_ratio);
+    std::printf(
+        "delta %+.0f deg: steady D/L %.4f (dT/2: %.4f), tactical %.4f, advance %.4f, U/U0 %.4f, r' %.4f\n",
+        d * 180 / kPi, a.diameter_L, b.diameter_L, b.tactical_L, b.advance_L, b.speed_ratio,
+        b.r_ss / b.speed_ratio);
     // Step halving: the steady diameter is a property of the steady state and changes by
     // < 1e-5 relative (RK4 error); the tactical diameter is read off the sampled track at
     // the 180 deg crossing, whose interpolation error dominates: 2e-3 relative.
@@ -395,7 +430,7 @@ TEST(NonlinearMariner, TurningCircle35DegConverges) {
     EXPECT_NEAR(b.tactical_L, sign < 0 ? 6.3957 : 6.6512, 5e-3);
     EXPECT_NEAR(b.advance_L, sign < 0 ? 3.5413 : 3.7062, 5e-3);
     EXPECT_LT(b.speed_ratio, 1.0);  // speed loss in the turn
-    EXPECT_EQ(sign < 0, b.r_ss > 0);  // right rudder (delta < 0) turns to starboard
+    EXPECT_EQ(sign<0, b.r_ss> 0);   // right rudder (delta < 0) turns to starboard
   }
 }
 
@@ -406,7 +441,8 @@ TEST(NonlinearPlugin, RegistersAndBuildsMariner) {
   ASSERT_TRUE(host.registry().Has("Hull", "nonlinear_3dof"));
   Loaded direct = LoadNonlinear(kMariner);
   ConfigNode root = ConfigNode::LoadFile(kMariner);
-  HullContext ctx{&root, direct.ctx.geometry, direct.ctx.length_ft, direct.ctx.speed_kt, direct.ctx.time_scale_s};
+  HullContext ctx{&root, direct.ctx.geometry, direct.ctx.length_ft, direct.ctx.speed_kt,
+                  direct.ctx.time_scale_s};
   auto hull = host.registry().GetHull("nonlinear_3dof", root.Child("model"))(ctx);
   StandaloneChannels ch = ConnectHull(*hull);
   double x[6] = {0, 0, 0.1, 0.9, 0.05, 0.1}, a[6], b[6];

@@ -51,8 +51,8 @@ TEST(BoxplxRandu, V46StreamFromR2) {
 }
 
 TEST(BoxplxRandu, SeedMadeOdd) {
-  EXPECT_EQ(box::Randu::SeedFromR(0.5), 5000101u);       // 5000000 even -> +101
-  EXPECT_EQ(box::Randu::SeedFromR(9.0 / 13.0), 6923077u); // IEEE (IBM hex float: 6923177)
+  EXPECT_EQ(box::Randu::SeedFromR(0.5), 5000101u);         // 5000000 even -> +101
+  EXPECT_EQ(box::Randu::SeedFromR(9.0 / 13.0), 6923077u);  // IEEE (IBM hex float: 6923177)
   EXPECT_EQ(box::Randu::SeedFromR(0.0), 3333333u);
   EXPECT_EQ(box::Randu::SeedFromR(1.0), 3333333u);
 }
@@ -134,7 +134,8 @@ TEST(Boxplx, TrialLimitAndIntegerOption) {
 TEST(BoxComplexPlugin, RegisteredAndConfigurable) {
   PluginHost host;
   host.LoadLibrary(std::string(HELMSMAN_PLUGIN_OUTPUT_DIR) + "/libhelmsman_plugin_optimizer_box_complex.so");
-  ConfigNode c = ConfigNode::LoadString("type: box_complex\nR: 0.6923076923\nNTA: 5000\nEP: 1.0e-5\nKV: 5\n", "opt.yaml");
+  ConfigNode c = ConfigNode::LoadString("type: box_complex\nR: 0.6923076923\nNTA: 5000\nEP: 1.0e-5\nKV: 5\n",
+                                        "opt.yaml");
   auto opt = host.registry().Get<Optimizer>("box_complex", c.Child("type"))(c, BuildContext{});
   OptimProblem p = BoxProblemB();
   const OptimResult r = opt->Minimize(p);
@@ -142,5 +143,6 @@ TEST(BoxComplexPlugin, RegisteredAndConfigurable) {
   EXPECT_LT(std::fabs(r.f + 1.0), 1e-4);
   EXPECT_GT(r.evaluations, 10);
   ConfigNode bad = ConfigNode::LoadString("type: box_complex\nKV: 0\n", "opt.yaml");
-  EXPECT_THROW(host.registry().Get<Optimizer>("box_complex", bad.Child("type"))(bad, BuildContext{}), ConfigError);
+  EXPECT_THROW(host.registry().Get<Optimizer>("box_complex", bad.Child("type"))(bad, BuildContext{}),
+               ConfigError);
 }

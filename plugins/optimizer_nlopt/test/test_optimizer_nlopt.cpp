@@ -14,7 +14,9 @@ namespace {
 
 struct Host {
   PluginHost host;
-  Host() { host.LoadLibrary(std::string(HELMSMAN_PLUGIN_OUTPUT_DIR) + "/libhelmsman_plugin_optimizer_nlopt.so"); }
+  Host() {
+    host.LoadLibrary(std::string(HELMSMAN_PLUGIN_OUTPUT_DIR) + "/libhelmsman_plugin_optimizer_nlopt.so");
+  }
   std::unique_ptr<Optimizer> Make(const std::string& yaml) {
     ConfigNode c = ConfigNode::LoadString(yaml, "opt.yaml");
     const std::string type = c.Require<std::string>("type");
@@ -52,8 +54,8 @@ TEST_P(NloptLocal, Rosenbrock) {
   auto opt = h.Make(std::string("type: nlopt:") + GetParam() + "\n");
   OptimProblem p = Rosenbrock();
   const OptimResult r = opt->Minimize(p);
-  std::printf("%s: f %.3g at (%.6f, %.6f), %ld evaluations, %s\n", GetParam(), r.f, r.x[0], r.x[1], r.evaluations,
-              r.reason.c_str());
+  std::printf("%s: f %.3g at (%.6f, %.6f), %ld evaluations, %s\n", GetParam(), r.f, r.x[0], r.x[1],
+              r.evaluations, r.reason.c_str());
   EXPECT_TRUE(r.success) << r.reason;
   EXPECT_LT(r.f, 1e-6);
   // f < 1e-6 bounds the distance from the minimum along Rosenbrock's flat valley
@@ -165,8 +167,8 @@ TEST_P(NloptSubsidiary, RunsWithOnlyABudget) {
   Host h;
   auto opt = h.Make(std::string("type: nlopt:") + GetParam() + "\n");
   const OptimResult r = opt->Minimize(Bowl());
-  std::printf("%s: f %.3g at (%.6f, %.6f), %ld evaluations, %s\n", GetParam(), r.f, r.x[0], r.x[1], r.evaluations,
-              r.reason.c_str());
+  std::printf("%s: f %.3g at (%.6f, %.6f), %ld evaluations, %s\n", GetParam(), r.f, r.x[0], r.x[1],
+              r.evaluations, r.reason.c_str());
   EXPECT_TRUE(r.success) << r.reason;
   EXPECT_GT(r.evaluations, 0);
   EXPECT_LE(r.evaluations, 300);  // a hard limit (AUGLAG used to ask for one point more)
@@ -200,15 +202,17 @@ TEST(Nlopt, LocalAlgorithm) {
     h.Make("type: nlopt:LN_SBPLX\nlocal_algorithm: LN_BOBYQA\n");
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), "opt.yaml:2:18: error: local_algorithm: nlopt:LN_SBPLX uses no local optimiser; "
-                                     "local_algorithm is for the MLSL and AUGLAG algorithms");
+    EXPECT_EQ(std::string(e.what()),
+              "opt.yaml:2:18: error: local_algorithm: nlopt:LN_SBPLX uses no local optimiser; "
+              "local_algorithm is for the MLSL and AUGLAG algorithms");
   }
   try {
     h.Make("type: nlopt:GN_MLSL\nlocal_algorithm: GN_CRS2_LM\n");
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), "opt.yaml:2:18: error: local_algorithm: must be a local derivative-free algorithm; "
-                                     "an LN_* name");
+    EXPECT_EQ(std::string(e.what()),
+              "opt.yaml:2:18: error: local_algorithm: must be a local derivative-free algorithm; "
+              "an LN_* name");
   }
 }
 
@@ -218,7 +222,8 @@ TEST(Nlopt, LocalAlgorithm) {
 // NLopt that has AGS it runs.
 TEST(Nlopt, AgsRunsOrIsRefusedAtConfiguration) {
   Host h;
-  const bool compiled = std::string(nlopt_algorithm_name(NLOPT_GN_AGS)).find("NOT COMPILED") == std::string::npos;
+  const bool compiled =
+      std::string(nlopt_algorithm_name(NLOPT_GN_AGS)).find("NOT COMPILED") == std::string::npos;
   std::printf("this NLopt %s AGS\n", compiled ? "has" : "lacks");
   if (compiled) {
     auto opt = h.Make("type: nlopt:GN_AGS\n");
@@ -231,10 +236,11 @@ TEST(Nlopt, AgsRunsOrIsRefusedAtConfiguration) {
       h.Make("type: nlopt:GN_AGS\n");
       FAIL() << "no error";
     } catch (const ConfigError& e) {
-      EXPECT_EQ(std::string(e.what()),
-                "opt.yaml:1:7: error: type: NLopt algorithm GN_AGS is not available: the installed NLopt was built "
-                "without it (NLopt would reject every problem); use another derivative-free global algorithm, e.g. "
-                "nlopt:GN_CRS2_LM, nlopt:GN_DIRECT_L, nlopt:GN_ISRES or nlopt:GN_MLSL_LDS");
+      EXPECT_EQ(
+          std::string(e.what()),
+          "opt.yaml:1:7: error: type: NLopt algorithm GN_AGS is not available: the installed NLopt was built "
+          "without it (NLopt would reject every problem); use another derivative-free global algorithm, e.g. "
+          "nlopt:GN_CRS2_LM, nlopt:GN_DIRECT_L, nlopt:GN_ISRES or nlopt:GN_MLSL_LDS");
     }
   }
 }

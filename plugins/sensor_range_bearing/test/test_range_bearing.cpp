@@ -120,7 +120,8 @@ TEST(Rbmeas, SignedBearingNotWrapped) {
   EXPECT_LT(r.BB1, -3.14159265358979323846);
   // Fwd sensor at 0.5 L along 350 deg, fwd reflector at (5.5, 0): atan2 of their offset
   // minus the own heading, by hand (1e-12: a few ulps of the 6-rad result).
-  EXPECT_NEAR(r.BB1, std::atan2(0.5 * std::sin(10 * kDeg), 5.5 - 0.5 * std::cos(10 * kDeg)) - 350 * kDeg, 1e-12);
+  EXPECT_NEAR(r.BB1, std::atan2(0.5 * std::sin(10 * kDeg), 5.5 - 0.5 * std::cos(10 * kDeg)) - 350 * kDeg,
+              1e-12);
   EXPECT_NEAR(r.B1, r.BB1 + kTwoPiListing, 0);
 }
 
@@ -203,7 +204,8 @@ TEST_F(RangeBearingPlugin, ExplicitSpacingIsUsedForSensorsTargetKeepsItsFrames) 
   EXPECT_NEAR(out[0], std::sqrt(0.2), 1e-12);
   EXPECT_NEAR(out[2], std::atan2(-0.4, 0.2), 1e-12);
   // both given: the listing's single D
-  auto s2 = helmsman::range_bearing::MakeRangeBearing(Yaml("{target: A, spacing_L: 0.6, target_spacing_L: 0.6}"), Ctx());
+  auto s2 = helmsman::range_bearing::MakeRangeBearing(
+      Yaml("{target: A, spacing_L: 0.6, target_spacing_L: 0.6}"), Ctx());
   s2->Measure(World(&hullA, a, b), 1, out);
   EXPECT_NEAR(out[0], 0.4, 1e-12);
 }
@@ -257,8 +259,10 @@ TEST_F(RangeBearingPlugin, UnknownTargetListsVesselNames) {
     EXPECT_NE(m.find("sensor.yaml:1:"), std::string::npos) << m;
   }
   EXPECT_THROW(helmsman::range_bearing::MakeRangeBearing(Yaml("{target: B}"), Ctx()), helmsman::ConfigError);
-  EXPECT_THROW(helmsman::range_bearing::MakeRangeBearing(Yaml("{spacing_L: 1.0}"), Ctx()), helmsman::ConfigError);
-  EXPECT_THROW(helmsman::range_bearing::MakeRangeBearing(Yaml("{target: A, spacing_L: 0}"), Ctx()), helmsman::ConfigError);
+  EXPECT_THROW(helmsman::range_bearing::MakeRangeBearing(Yaml("{spacing_L: 1.0}"), Ctx()),
+               helmsman::ConfigError);
+  EXPECT_THROW(helmsman::range_bearing::MakeRangeBearing(Yaml("{target: A, spacing_L: 0}"), Ctx()),
+               helmsman::ConfigError);
 }
 
 TEST_F(RangeBearingPlugin, OwnHullWithoutFramesNeedsSpacing) {

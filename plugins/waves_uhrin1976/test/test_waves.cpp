@@ -44,8 +44,7 @@ struct Peaks {
 // Runs the kernel like a framework would: DELT steps, one BeginStep per step, the waveform
 // sampled `sub` times inside each step (stands in for RK stages / fine plotting), constant
 // CDOT2 and heading. Peaks are taken over [T_from, T_to].
-Peaks ScanPeaks(const Params& p, double CDOT2, double yaw_deg, double T_from, double T_to,
-                int sub = 400) {
+Peaks ScanPeaks(const Params& p, double CDOT2, double yaw_deg, double T_from, double T_to, int sub = 400) {
   hw::State s = hw::MakeState(p, 0.0);
   Peaks pk;
   const double dT = hw::kDELT;
@@ -82,8 +81,7 @@ double HarmonicPeak(double a, double b) {
 // V46: RANDU stream of BOXPLX (seed lines 2268-2270, 2346-2351), R = 2.0 -> IQR0 = 3333333.
 TEST(Randu, V46StreamFromBoxplxSeed) {
   hw::Randu r(3333333u);
-  const std::uint32_t expected[5] = {1567463039u, 784843645u, 1339312759u, 972283749u,
-                                     222338607u};
+  const std::uint32_t expected[5] = {1567463039u, 784843645u, 1339312759u, 972283749u, 222338607u};
   for (std::uint32_t e : expected) EXPECT_EQ(r.NextInt(), e);
 }
 
@@ -184,7 +182,7 @@ TEST(Coupling, V22AfterIntegratorFundamentalBound) {
     const double T = 10.0 + (2.0 * hw::kPiCoded / WEF) * i / n;
     const hw::Components c = hw::Evaluate(p, s, T, CDOT2, 0.0);
     const hw::ShipInputs in = hw::ApplyCoupling(cpl, c);
-    ASSERT_EQ(in.wx_rad, 0.0);                // no X-equation term in P#10 (seed line 7636)
+    ASSERT_EQ(in.wx_rad, 0.0);  // no X-equation term in P#10 (seed line 7636)
     ASSERT_EQ(in.speed_offset, cpl.KS2 * c.WX);
     fmax = std::max(fmax, std::abs(cpl.KS2 * c.WFX * std::sin(c.WE)));
     full_max = std::max(full_max, std::abs(in.speed_offset));
@@ -201,8 +199,7 @@ TEST(Coupling, V22AfterIntegratorFundamentalBound) {
   // The full waveform (fundamental + second harmonic pi*WFX^2/WL) is larger than the bound:
   // max |KS2*WX|*15 = 0.90066 kt in head seas; with P#10's WD = -15 deg the fundamental
   // alone is 0.85275*cos(15 deg) = 0.82369 kt.
-  EXPECT_NEAR(full_max * 15.0, 15.0 * HarmonicPeak(0.05685, hw::kPiCoded * 0.05685 * 0.05685),
-              1e-6);
+  EXPECT_NEAR(full_max * 15.0, 15.0 * HarmonicPeak(0.05685, hw::kPiCoded * 0.05685 * 0.05685), 1e-6);
   EXPECT_NEAR(full_max * 15.0, 0.90066, 1e-4);
   std::printf("[V22] fundamental bound %.6f kt, full max |KS2*WX|*15 %.6f kt\n", fmax * 15.0,
               full_max * 15.0);
@@ -251,15 +248,13 @@ TEST(Coupling, V23RudderPathQuasiStaticSpeedDeviation) {
   for (int k = 0; k < 60 / 0.04; ++k) {
     const double T = k * 0.04;
     hw::BeginStep(p, s, T);
-    u = Rk4Surge(u, T, 0.04, [&](double t) {
-      return hw::ApplyCoupling(cpl, hw::Evaluate(p, s, t, 1.5, 0.0)).wx_rad;
-    });
+    u = Rk4Surge(u, T, 0.04,
+                 [&](double t) { return hw::ApplyCoupling(cpl, hw::Evaluate(p, s, t, 1.5, 0.0)).wx_rad; });
     hw::EndStep(p, s, 0.04, hw::EncounterFrequency(p, 1.5, 0.0));
     if (T >= 40.0) dyn_max = std::max(dyn_max, std::abs(u - 1.0) * 15.0);
   }
   EXPECT_LT(dyn_max, 0.05 * 0.0355);
-  std::printf("[V23] quasi-static %.7f kt; dynamic max with oscillating WX %.7f kt\n", dev_kt,
-              dyn_max);
+  std::printf("[V23] quasi-static %.7f kt; dynamic max with oscillating WX %.7f kt\n", dev_kt, dyn_max);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -273,12 +268,9 @@ struct TableRow {
   double WL, WD, WEF, period_s, WX, WY, WN;
 };
 const TableRow kTableII5[] = {
-    {1, 0.5, 15, 22.90, 5.7, 0.161, 0.031, 0.067},
-    {2, 1.0, 15, 11.45, 11.4, 0.129, 0.030, 0.060},
-    {3, 1.5, 15, 7.63, 17.2, 0.119, 0.030, 0.058},
-    {4, 0.5, 30, 22.48, 5.8, 0.138, 0.067, 0.138},
-    {5, 1.0, 30, 11.24, 11.7, 0.113, 0.060, 0.113},
-    {6, 1.5, 30, 7.49, 17.5, 0.106, 0.058, 0.106},
+    {1, 0.5, 15, 22.90, 5.7, 0.161, 0.031, 0.067},  {2, 1.0, 15, 11.45, 11.4, 0.129, 0.030, 0.060},
+    {3, 1.5, 15, 7.63, 17.2, 0.119, 0.030, 0.058},  {4, 0.5, 30, 22.48, 5.8, 0.138, 0.067, 0.138},
+    {5, 1.0, 30, 11.24, 11.7, 0.113, 0.060, 0.113}, {6, 1.5, 30, 7.49, 17.5, 0.106, 0.058, 0.106},
 };
 }  // namespace
 
@@ -302,8 +294,8 @@ TEST(TableII5, DerivedEncounterFrequenciesAndPeaks) {
     const double got[3] = {pk.WX, pk.WY, pk.WN};
     for (int i = 0; i < 3; ++i)
       EXPECT_NEAR(got[i], HarmonicPeak(a[i], hw::kPiCoded * a[i] * a[i] / r.WL), 2e-5);
-    std::printf("[II-5 run %d] WEF %.3f  T_e %.2f s  |WX| %.4f |WY| %.4f |WN| %.4f\n", r.run,
-                WEF, 2.0 * kTruePi / WEF * hw::kLUC_s, pk.WX, pk.WY, pk.WN);
+    std::printf("[II-5 run %d] WEF %.3f  T_e %.2f s  |WX| %.4f |WY| %.4f |WN| %.4f\n", r.run, WEF,
+                2.0 * kTruePi / WEF * hw::kLUC_s, pk.WX, pk.WY, pk.WN);
   }
 }
 
@@ -330,10 +322,11 @@ TEST(TableII5, PeaksWithFaithfulNoise) {
       EXPECT_LE(std::abs(np[i] - cp[i]), n.WRVmax * amp[i] + 1e-9) << "run " << r.run;
       EXPECT_NEAR(np[i] / digest[i], 1.0, 0.05) << "run " << r.run << " comp " << i;
     }
-    std::printf("[II-5 run %d noisy] max|WRV|/sd %.2f  |WX| %.4f (%+.2f%%) |WY| %.4f (%+.2f%%)"
-                " |WN| %.4f (%+.2f%%)\n",
-                r.run, n.WRVmax / 0.01137, n.WX, 100 * (n.WX / c.WX - 1), n.WY,
-                100 * (n.WY / c.WY - 1), n.WN, 100 * (n.WN / c.WN - 1));
+    std::printf(
+        "[II-5 run %d noisy] max|WRV|/sd %.2f  |WX| %.4f (%+.2f%%) |WY| %.4f (%+.2f%%)"
+        " |WN| %.4f (%+.2f%%)\n",
+        r.run, n.WRVmax / 0.01137, n.WX, 100 * (n.WX / c.WX - 1), n.WY, 100 * (n.WY / c.WY - 1), n.WN,
+        100 * (n.WN / c.WN - 1));
   }
 }
 
@@ -349,8 +342,7 @@ TEST(Noise, HeldAcrossStagesAndRedrawnEachStep) {
     const double expect = hw::Gauss(ref, 0.0, 0.05685 / 10.0);
     EXPECT_DOUBLE_EQ(s.WRV, expect);
     // RK4 stages T, T+h/2, T+h/2, T+h all see the same WRV.
-    for (double t : {T, T + 0.02, T + 0.02, T + 0.04})
-      EXPECT_EQ(hw::Evaluate(p, s, t, 1.5, 0.0).WRV, expect);
+    for (double t : {T, T + 0.02, T + 0.02, T + 0.04}) EXPECT_EQ(hw::Evaluate(p, s, t, 1.5, 0.0).WRV, expect);
     hw::EndStep(p, s, 0.04, hw::EncounterFrequency(p, 1.5, 0.0));
   }
   EXPECT_EQ(s.draws, 50u);
@@ -408,8 +400,7 @@ TEST(Noise, Mt19937MeanZeroSdWfmaOverTen) {
   const double sdev = std::sqrt(m2 / N - m * m);
   EXPECT_LT(std::abs(m), 4.0 * sd / std::sqrt(N));
   EXPECT_NEAR(sdev / sd, 1.0, 0.01);
-  std::printf("[mt19937] mean %.3e (se %.1e), sd/(WFMA/10) %.5f\n", m, sd / std::sqrt(N),
-              sdev / sd);
+  std::printf("[mt19937] mean %.3e (se %.1e), sd/(WFMA/10) %.5f\n", m, sd / std::sqrt(N), sdev / sd);
 }
 
 TEST(Noise, OffGivesDeterministicHarmonicsOnly) {
@@ -475,8 +466,8 @@ TEST(Phase, ChirpArtefactOfFaithfulPhase) {
                 unprimed_bound + 1e-9);
       const double exact = k2pi / pf.WL * ((1.0 + WV) * t + 0.025 * t * t);
       ASSERT_NEAR(hw::Evaluate(pi, si, t, cdot2(t), 0.0).WE, exact, 1e-9);
-      ASSERT_NEAR(hw::Evaluate(pf, sf, t, cdot2(t), 0.0).WE,
-                  k2pi / pf.WL * ((1.0 + WV) * t + 0.05 * t * t), 1e-9);
+      ASSERT_NEAR(hw::Evaluate(pf, sf, t, cdot2(t), 0.0).WE, k2pi / pf.WL * ((1.0 + WV) * t + 0.05 * t * t),
+                  1e-9);
     }
     hw::EndStep(pf, sf, 0.04, hw::EncounterFrequency(pf, cdot2(T + 0.04), 0.0));
     hw::EndStep(pi, si, 0.04, hw::EncounterFrequency(pi, cdot2(T + 0.04), 0.0));
@@ -485,8 +476,9 @@ TEST(Phase, ChirpArtefactOfFaithfulPhase) {
   // Instantaneous frequency at T = 8 by a central difference inside a step.
   const double T = 8.0, h = 1e-4, wef = hw::EncounterFrequency(pf, cdot2(T), 0.0);
   hw::State s = hw::MakeState(pf);
-  const double ff = (hw::Evaluate(pf, s, T + h, cdot2(T + h), 0.0).WE -
-                     hw::Evaluate(pf, s, T - h, cdot2(T - h), 0.0).WE) / (2 * h);
+  const double ff =
+      (hw::Evaluate(pf, s, T + h, cdot2(T + h), 0.0).WE - hw::Evaluate(pf, s, T - h, cdot2(T - h), 0.0).WE) /
+      (2 * h);
   EXPECT_NEAR(ff - wef, T * k2pi * 0.05 / pf.WL, 1e-6);  // +2.513 rad/T spurious
 }
 
@@ -514,7 +506,7 @@ TEST(Direction, HeadFollowingBeamAndUnwrappedYaw) {
   EXPECT_EQ(c.WFY, 0.0);
   EXPECT_EQ(c.WFN, 0.0);
   EXPECT_NEAR(c.WEF, 2 * hw::kPiCoded * (1.5 + WV) / p.WL, 1e-12);  // (U + c)/lambda
-  c = hw::Evaluate(p, s, T, 1.5, 15.0 + 180.0);  // following seas
+  c = hw::Evaluate(p, s, T, 1.5, 15.0 + 180.0);                     // following seas
   EXPECT_NEAR(c.WFX, -p.WFMA, 1e-12);
   EXPECT_NEAR(c.WEF, 2 * hw::kPiCoded * (1.5 - WV) / p.WL, 1e-6);  // (U - c)/lambda
   // Waves on the starboard bow (EWD = +30 deg): WFY > 0 pushes to starboard through
@@ -579,8 +571,7 @@ TEST(Params, ValidationAndNames) {
   EXPECT_EQ(hw::ParsePhase("faithful"), Params::Phase::kFaithful);
   EXPECT_EQ(hw::ParsePhase("integrated"), Params::Phase::kIntegrated);
   EXPECT_EQ(hw::ParseSurgeCoupling("rudder_path"), hw::Coupling::kRudderPath);
-  EXPECT_EQ(hw::ParseSurgeCoupling("after_speed_integrator"),
-            hw::Coupling::kAfterSpeedIntegrator);
+  EXPECT_EQ(hw::ParseSurgeCoupling("after_speed_integrator"), hw::Coupling::kAfterSpeedIntegrator);
   try {
     hw::ParseNoise("gauss");
     FAIL();

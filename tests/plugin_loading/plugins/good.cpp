@@ -22,14 +22,16 @@ class FixedRudder : public helmsman::Actuator {
   std::size_t slot_ = 0;
 };
 
-std::unique_ptr<helmsman::Actuator> MakeFixedRudder(const helmsman::ConfigNode& p, const helmsman::BuildContext&) {
+std::unique_ptr<helmsman::Actuator> MakeFixedRudder(const helmsman::ConfigNode& p,
+                                                    const helmsman::BuildContext&) {
   return std::make_unique<FixedRudder>(p.Number("angle_deg", -90, 90) * helmsman::kDegToRad);
 }
 
 class YawMoment : public helmsman::ForceModel {
  public:
   explicit YawMoment(double n) : n_(n) {}
-  void Apply(double, const helmsman::Kinematics&, const helmsman::RunMemory*, helmsman::VesselSignals& s) const override {
+  void Apply(double, const helmsman::Kinematics&, const helmsman::RunMemory*,
+             helmsman::VesselSignals& s) const override {
     s.N += n_;
   }
   helmsman::Columns RecordColumns() const override { return {{"N"}}; }
@@ -41,7 +43,8 @@ class YawMoment : public helmsman::ForceModel {
   double n_;
 };
 
-std::unique_ptr<helmsman::ForceModel> MakeYawMoment(const helmsman::ConfigNode& p, const helmsman::BuildContext&) {
+std::unique_ptr<helmsman::ForceModel> MakeYawMoment(const helmsman::ConfigNode& p,
+                                                    const helmsman::BuildContext&) {
   return std::make_unique<YawMoment>(p.Number("N", -1, 1));
 }
 
@@ -58,7 +61,8 @@ class LevelSource : public helmsman::Actuator {
   std::size_t slot_ = 0;
 };
 
-std::unique_ptr<helmsman::Actuator> MakeLevelSource(const helmsman::ConfigNode& p, const helmsman::BuildContext&) {
+std::unique_ptr<helmsman::Actuator> MakeLevelSource(const helmsman::ConfigNode& p,
+                                                    const helmsman::BuildContext&) {
   return std::make_unique<LevelSource>(p.Number("level", 0.0, -1e6, 1e6));
 }
 
@@ -83,14 +87,16 @@ class RequiredReader : public helmsman::Actuator {
   std::size_t demand_ = 0, level_ = 0, echo_ = 0;
 };
 
-std::unique_ptr<helmsman::Actuator> MakeRequiredReader(const helmsman::ConfigNode&, const helmsman::BuildContext&) {
+std::unique_ptr<helmsman::Actuator> MakeRequiredReader(const helmsman::ConfigNode&,
+                                                       const helmsman::BuildContext&) {
   return std::make_unique<RequiredReader>();
 }
 
 void Register(helmsman::Registry& r) {
   r.Add<helmsman::Actuator>("test_fixed_rudder", &MakeFixedRudder, "test plugin: rudder held at angle_deg");
   r.Add<helmsman::ForceModel>("test_yaw_moment", &MakeYawMoment, "test plugin: constant yaw moment N");
-  r.Add<helmsman::Actuator>("test_level_source", &MakeLevelSource, "test plugin: writes the signal test_level");
+  r.Add<helmsman::Actuator>("test_level_source", &MakeLevelSource,
+                            "test plugin: writes the signal test_level");
   r.Add<helmsman::Actuator>("test_required_reader", &MakeRequiredReader,
                             "test plugin: reads the required command test_demand and signal test_level");
 }

@@ -1,5 +1,6 @@
 #include "nonlinear_3dof.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -12,7 +13,6 @@ inline double IPow(double x, int n) {
   for (int i = 0; i < n; ++i) r *= x;
   return r;
 }
-const char* kForce = "XYN";
 const char* kGrammar =
     "a term name is X, Y or N followed by a monomial in u, v, r, d (repetition = power, e.g. "
     "Yvvr = v^2 r) or by 0 and an optional monomial (Y0, Y0u, Y0uu); added-mass terms "
@@ -121,11 +121,54 @@ Expansion Expansion::Read(const ConfigNode& root) {
       terms.Child(key).Fail("term '" + key + "' is the same monomial as '" + it->second + "'",
                             "list each monomial once");
     seen[id] = key;
+    if (std::max({t.pu, t.pv, t.pr, t.pd}) > kMaxPower)
+      terms.Child(key).Fail("term '" + key + "' has a power above " + std::to_string(kMaxPower),
+                            "at most " + std::to_string(kMaxPower) + " repetitions of one letter");
     if (t.pd == 1 && t.pu == 0 && t.pv == 0 && t.pr == 0) e.rudder_lin_[t.force] = t.coeff;
     e.terms_.push_back(t);
+    if (std::count_if(e.terms_.begin(), e.terms_.end(), [&t](const Term& o) { return o.force == t.force; }) >
+        kMaxTermsPerForce)
+      terms.Child(key).Fail(
+          std::string("more than ") + std::to_string(kMaxTermsPerForce) + " " + key[0] + " terms",
+          "at most " + std::to_string(kMaxTermsPerForce) + " terms per force");
   }
   if (e.terms_.empty()) terms.Fail("no terms", kGrammar);
+  e.det_sway_yaw_ = det;
+  e.Compile();
   return e;
+}
+
+void Expansion::Compile() {
+  // The power table: u'^1..u'^pu_max, then v', r' and d likewise.
+  max_power_ = {0, 0, 0, 0};
+  int count[3] = {0, 0, 0};
+  for (const Term& t : terms_) {
+    const int pw[4] = {t.pu, t.pv, t.pr, t.pd};
+    for (int j = 0; j < 4; ++j) max_power_[j] = std::max(max_power_[j], pw[j]);
+    ++count[t.force];
+  }
+  int base[4];
+  for (int j = 0, b = 0; j < 4; b += max_power_[j], ++j) base[j] = b;
+  width_ = std::max({count[0], count[1], count[2]});
+  products_.clear();
+  int place[3] = {0, 0, 0};
+  for (const Term& t : terms_) {
+    Product q{t.coeff, static_cast<std::uint16_t>(t.force * width_ + place[t.force]++), 0, {0, 0, 0, 0}};
+    const int pw[4] = {t.pu, t.pv, t.pr, t.pd};
+    for (int j = 0; j < 4; ++j)
+      if (pw[j] > 0) q.factor[q.n++] = static_cast<std::uint8_t>(base[j] + pw[j] - 1);
+    products_.push_back(q);
+  }
+  // The shorter sums are padded to width_ with -0.0, which adds nothing (x + -0.0 == x for
+  // every x, zeros of either sign included).
+  for (int k = 0; k < 3; ++k)
+    for (int i = place[k]; i < width_; ++i)
+      products_.push_back({-0.0, static_cast<std::uint16_t>(k * width_ + i), 0, {0, 0, 0, 0}});
+  std::stable_sort(products_.begin(), products_.end(),
+                   [](const Product& a, const Product& b) { return a.n < b.n; });
+  by_n_.fill(0);
+  for (const Product& q : products_) ++by_n_[q.n + 1];
+  for (int n = 1; n < 6; ++n) by_n_[n] += by_n_[n - 1];
 }
 
 Expansion::Primes Expansion::ToPrime(double u, double v, double r) const {
@@ -139,10 +182,38 @@ Expansion::Primes Expansion::ToPrime(double u, double v, double r) const {
   return p;
 }
 
+// Each term is  coeff * u'^pu * v'^pv * r'^pr * d^pd  multiplied left to right, a variable
+// with power 0 left out (a factor 1 changes nothing), and x^k = x^(k-1) * x. Each force is
+// the sum of its terms from 0 in the order of the hull file. (This is the arithmetic of the
+// plain loop  f[t.force] += t.coeff * IPow(u, pu) * IPow(v, pv) * IPow(r, pr) * IPow(d, pd),
+// bit for bit; the loop took 3-4 times as long.) The term values are computed first, grouped
+// by their number of factors, then summed: three independent sums side by side.
 std::array<double, 3> Expansion::Forces(const Primes& p, double d) const {
+  double table[4 * kMaxPower];
+  double* t = table;
+  const double x[4] = {p.u, p.v, p.r, d};
+  for (int j = 0; j < 4; ++j) {
+    double pw = 1.0;
+    for (int k = 0; k < max_power_[j]; ++k) *t++ = pw *= x[j];
+  }
+  double value[3 * kMaxTermsPerForce];
+  const Product* q = products_.data();
+  for (std::size_t i = by_n_[0]; i < by_n_[1]; ++i) value[q[i].value] = q[i].coeff;
+  for (std::size_t i = by_n_[1]; i < by_n_[2]; ++i) value[q[i].value] = q[i].coeff * table[q[i].factor[0]];
+  for (std::size_t i = by_n_[2]; i < by_n_[3]; ++i)
+    value[q[i].value] = q[i].coeff * table[q[i].factor[0]] * table[q[i].factor[1]];
+  for (std::size_t i = by_n_[3]; i < by_n_[4]; ++i)
+    value[q[i].value] = q[i].coeff * table[q[i].factor[0]] * table[q[i].factor[1]] * table[q[i].factor[2]];
+  for (std::size_t i = by_n_[4]; i < by_n_[5]; ++i)
+    value[q[i].value] = q[i].coeff * table[q[i].factor[0]] * table[q[i].factor[1]] * table[q[i].factor[2]] *
+                        table[q[i].factor[3]];
   std::array<double, 3> f{0, 0, 0};
-  for (const Term& t : terms_)
-    f[t.force] += t.coeff * IPow(p.u, t.pu) * IPow(p.v, t.pv) * IPow(p.r, t.pr) * IPow(d, t.pd);
+  const double *vx = value, *vy = value + width_, *vn = value + 2 * width_;
+  for (int i = 0; i < width_; ++i) {
+    f[0] += vx[i];
+    f[1] += vy[i];
+    f[2] += vn[i];
+  }
   if (conv_.rigid_body_coriolis) {
     const double m = mass_.m, xG = mass_.xG;
     f[0] += m * (p.v * p.r + xG * p.r * p.r);
@@ -178,7 +249,7 @@ std::array<std::array<double, 4>, 3> Expansion::ForceJacobian(const Primes& p, d
 }
 
 std::array<double, 3> Expansion::SolveMass(const std::array<double, 3>& f) const {
-  const double det = M_[4] * M_[8] - M_[5] * M_[7];
+  const double det = det_sway_yaw_;
   return {f[0] / M_[0], (M_[8] * f[1] - M_[5] * f[2]) / det, (M_[4] * f[2] - M_[7] * f[1]) / det};
 }
 

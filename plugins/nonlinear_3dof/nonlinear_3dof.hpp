@@ -3,6 +3,7 @@
 // and states its conventions; see README.md.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -66,12 +67,32 @@ class Expansion {
   // Solves M a = f.
   std::array<double, 3> SolveMass(const std::array<double, 3>& f) const;
 
+  // Limits of the evaluation tables (Read() reports a term beyond them as a config error).
+  static constexpr int kMaxPower = 15;  // of one variable in one term
+  static constexpr int kMaxTermsPerForce = 128;
+
  private:
+  // Forces() as precomputed data (built by Compile() from terms_): every term is its
+  // coefficient times its powers, taken from a table of u'^k, v'^k, r'^k, d^k computed once
+  // per call, so each power is one load instead of a loop. See Forces() for the order.
+  struct Product {
+    double coeff;
+    std::uint16_t value;                 // where its value goes: force * width_ + its place in that sum
+    std::uint8_t n;                      // number of factors (variables with a non-zero power)
+    std::array<std::uint8_t, 4> factor;  // indices into the power table, in the order u, v, r, d
+  };
+  void Compile();
+
   Conventions conv_;
   MassData mass_;
   std::vector<Term> terms_;
   std::array<double, 9> M_{};
+  double det_sway_yaw_ = 0;  // M_[4] M_[8] - M_[5] M_[7]
   std::array<double, 3> rudder_lin_{};
+  std::vector<Product> products_;      // sorted by n (the loops in Forces() then do not branch)
+  std::array<std::size_t, 6> by_n_{};  // products_[by_n_[n], by_n_[n + 1]) have n factors
+  std::array<int, 4> max_power_{};     // of u', v', r', d over all terms
+  int width_ = 0;                      // the longest of the three sums
 };
 
 class Nonlinear3Dof : public Hull {

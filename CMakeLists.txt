@@ -35,6 +35,10 @@ find_package(console_bridge REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
+# HDF5 output (timeseries.h5, sweep results.h5): the C library of Debian's libhdf5-dev,
+# through its pkg-config file (FindHDF5 needs the C language enabled).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 
 if(HELMSMAN_BUILD_TESTS)
   enable_testing()

@@ -8,6 +8,7 @@ add_library(helmsman_core SHARED
   src/scenario.cpp
   src/simulator.cpp
   src/output.cpp
+  src/hdf5_output.cpp
   src/optim.cpp)
 target_include_directories(helmsman_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -15,12 +16,13 @@ target_include_directories(helmsman_core PUBLIC
 target_include_directories(helmsman_core PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(helmsman_core
   PUBLIC Eigen3::Eigen yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS} Threads::Threads
-  PRIVATE ${urdfdom_LIBRARIES} console_bridge::console_bridge tinyxml NLopt::nlopt)
+  PRIVATE ${urdfdom_LIBRARIES} console_bridge::console_bridge tinyxml NLopt::nlopt PkgConfig::HDF5)
 target_compile_features(helmsman_core PUBLIC cxx_std_17)
 # FindPluginData: from the installed library to the installed data (<prefix>/share/helmsman).
 file(RELATIVE_PATH HELMSMAN_LIB_TO_DATA ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}
      ${CMAKE_INSTALL_PREFIX}/${HELMSMAN_DATA_SUBDIR})
-target_compile_definitions(helmsman_core PRIVATE HELMSMAN_LIB_TO_DATA="${HELMSMAN_LIB_TO_DATA}")
+target_compile_definitions(helmsman_core PRIVATE HELMSMAN_LIB_TO_DATA="${HELMSMAN_LIB_TO_DATA}"
+  HELMSMAN_VERSION="${PROJECT_VERSION}")
 set_target_properties(helmsman_core PROPERTIES OUTPUT_NAME helmsman EXPORT_NAME helmsman_core)
 # The name out-of-tree code links (find_package(Helmsman)); the same name in this tree.
 add_library(Helmsman::helmsman_core ALIAS helmsman_core)

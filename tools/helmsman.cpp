@@ -12,6 +12,8 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <map>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -40,6 +42,10 @@ const char* kUsage =
     "commands:\n"
     "  run SCENARIO.yaml [--out DIR] [--set key.path=value ...]   run a scenario, write\n"
     "                      DIR/timeseries.csv and DIR/summary.json (default DIR: out/<scenario>)\n"
+    "      [--format csv|hdf5] [--columns PATTERN,...]\n"
+    "                      hdf5: DIR/timeseries.h5 instead of the CSV (tools/plot_lib/README.md);\n"
+    "                      --columns: only the columns matching the glob patterns, e.g. 'A.*,t_s';\n"
+    "                      every N-th step only: --set time.record_every=N\n"
     "  check FILE...       load and validate scenario (and optimisation) files without running them\n"
     "  plugins             list plugin libraries and the types they register\n"
     "  interaction [--model TYPE ...] [--param TYPE.key=value ...] [--dx-min L] [--dx-max L]\n"
@@ -65,7 +71,7 @@ const char* kUsage =
     "                      standard manoeuvres from a steady approach, metrics and the IMO MSC.137(76)\n"
     "                      check: DIR/<type>[_port]/timeseries.csv, DIR/<type>[_port]/summary.json,\n"
     "                      DIR/report.md (default DIR: out/manoeuvre/<hull>)\n"
-    "  sweep SWEEP.yaml [--out DIR] [--threads N] [--stop-after N]\n"
+    "  sweep SWEEP.yaml [--out DIR] [--threads N] [--stop-after N] [--format csv|hdf5]\n"
     "                      a campaign of cases (grid, cases, latin_hypercube, monte_carlo) on threads, or\n"
     "                      on MPI ranks under mpirun: DIR/results.csv, DIR/summary.json; resumes from\n"
     "                      DIR/journal (default DIR: out/sweeps/<name>)\n"
@@ -171,27 +177,91 @@ std::string SummaryJson(const Scenario& s, const PluginHost& host, const RunResu
   return j.str();
 }
 
+// The declared units of a scenario's command, signal and actuator-state columns, by column
+// name (the HDF5 "units" attributes; ColumnUnit() infers the rest from the names).
+std::map<std::string, std::string> DeclaredUnits(const Scenario& s) {
+  std::map<std::string, std::string> u;
+  for (const auto& v : s.vessels()) {
+    for (const auto& c : v.layout.commands) u[v.name + ".cmd." + c.name] = c.unit;
+    for (const auto& c : v.layout.signals) u[v.name + ".sig." + c.name] = c.unit;
+    for (const auto& a : v.actuators)
+      for (const auto& sp : a.states.specs) u[v.name + "." + a.id + "." + sp.name] = sp.unit;
+  }
+  return u;
+}
+
+// --columns 'A.*,t_s': the indices of the selected columns; a pattern that matches nothing
+// is an error at its place in the option ("--columns:1:COL").
+std::vector<std::size_t> ColumnsOption(const std::string& text, const std::vector<std::string>& columns) {
+  std::vector<std::string> patterns;
+  std::vector<std::size_t> at;
+  for (std::size_t a = 0;;) {
+    const std::size_t b = std::min(text.find(',', a), text.size());
+    patterns.push_back(text.substr(a, b - a));
+    at.push_back(a);
+    if (b == text.size()) break;
+    a = b + 1;
+  }
+  std::vector<std::size_t> unmatched;
+  const auto keep = SelectColumns(columns, patterns, &unmatched);
+  for (std::size_t p = 0; p < patterns.size(); ++p)
+    if (patterns[p].empty())
+      throw ConfigError("--columns:1:" + std::to_string(at[p] + 1) +
+                        ": error: columns: an empty pattern; give glob patterns separated by single "
+                        "commas, e.g. 'A.*,t_s'");
+  if (!unmatched.empty()) {
+    const std::size_t p = unmatched.front();
+    throw ConfigError("--columns:1:" + std::to_string(at[p] + 1) + ": error: columns: '" + patterns[p] +
+                      "' matches no recorded column; glob patterns (* ? [...]) over the columns " +
+                      ListColumns(columns));
+  }
+  return keep;
+}
+
 int CmdRun(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs, bool quiet) {
   po::options_description od("run");
-  std::string out;
+  std::string out, format = "csv", columns;
   std::vector<std::string> sets, files;
-  od.add_options()("out", po::value(&out))("set", po::value(&sets)->composing())("scenario",
-                                                                                 po::value(&files));
+  od.add_options()("out", po::value(&out))("set", po::value(&sets)->composing())(
+      "scenario", po::value(&files))("format", po::value(&format))("columns", po::value(&columns));
   po::positional_options_description pos;
   pos.add("scenario", -1);
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(od).positional(pos).run(), vm);
   po::notify(vm);
   if (files.size() != 1) throw UsageError("run needs exactly one SCENARIO.yaml");
+  if (format != "csv" && format != "hdf5")
+    throw UsageError("--format " + format + ": give csv (timeseries.csv) or hdf5 (timeseries.h5)");
   PluginHost& host = ProcessHost();
   LoadPlugins(host, plugin_dirs);
   auto scenario = Scenario::Load(files[0], host, sets);
+  std::vector<std::size_t> keep;
+  if (vm.count("columns")) keep = ColumnsOption(columns, RecordColumns(*scenario));
   if (out.empty()) out = "out/" + scenario->name();
   auto data = scenario->AllocateData();
   // Run into temporary files in DIR; nothing appears under the final names unless the run
   // completes, and a DIR created for a run that fails is removed again.
   OutputDir dir(out);
-  CsvRecorder csv(dir.File("timeseries.csv"));
+  const std::string series_file = format == "hdf5" ? "timeseries.h5" : "timeseries.csv";
+  std::unique_ptr<Recorder> file_rec;
+  if (format == "hdf5") {
+    std::ifstream in(scenario->file(), std::ios::binary);
+    std::ostringstream yaml, joined;
+    yaml << in.rdbuf();
+    for (std::size_t i = 0; i < sets.size(); ++i) joined << (i ? "\n" : "") << sets[i];
+    file_rec =
+        std::make_unique<Hdf5Recorder>(dir.File(series_file),
+                                       std::map<std::string, std::string>{{"scenario", scenario->name()},
+                                                                          {"scenario_file", scenario->file()},
+                                                                          {"scenario_yaml", yaml.str()},
+                                                                          {"overrides", joined.str()}},
+                                       DeclaredUnits(*scenario));
+  } else {
+    file_rec = std::make_unique<CsvRecorder>(dir.File(series_file));
+  }
+  std::unique_ptr<ColumnFilter> filter;
+  if (vm.count("columns")) filter = std::make_unique<ColumnFilter>(*file_rec, keep);
+  Recorder& csv = filter ? static_cast<Recorder&>(*filter) : *file_rec;
   double next_report = 0;
   const double t_end = scenario->integrator().t_end_T;
   auto progress = [&](double T) {
@@ -207,7 +277,7 @@ int CmdRun(const std::vector<std::string>& args, const std::vector<std::string>&
   if (!quiet) {
     std::cout << scenario->name() << ": " << r.steps << " steps of " << scenario->integrator().scheme
               << " (dt_T = " << scenario->integrator().dt_T << ") in " << std::setprecision(3) << r.wall_s
-              << " s; wrote " << out << "/timeseries.csv and " << out << "/summary.json\n";
+              << " s; wrote " << out << "/" << series_file << " and " << out << "/summary.json\n";
   }
   return 0;
 }

@@ -1,5 +1,6 @@
 #include "helmsman/output.hpp"
 
+#include <fnmatch.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -291,6 +292,73 @@ void CsvRecorder::Abort() {
   std::remove(tmp_.c_str());
   UnregisterTmp(slot_);
   slot_ = -1;
+}
+
+TemporaryName::TemporaryName(const std::string& path) : tmp_(TmpName(path)), slot_(RegisterTmp(tmp_)) {}
+TemporaryName::~TemporaryName() { UnregisterTmp(slot_); }
+
+std::vector<std::size_t> SelectColumns(const std::vector<std::string>& columns,
+                                       const std::vector<std::string>& patterns,
+                                       std::vector<std::size_t>* unmatched) {
+  std::vector<char> hit(patterns.size(), 0);
+  std::vector<std::size_t> keep;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    bool any = false;
+    for (std::size_t p = 0; p < patterns.size(); ++p)
+      if (::fnmatch(patterns[p].c_str(), columns[c].c_str(), 0) == 0) {
+        hit[p] = 1;
+        any = true;
+      }
+    if (any) keep.push_back(c);
+  }
+  if (unmatched) {
+    unmatched->clear();
+    for (std::size_t p = 0; p < patterns.size(); ++p)
+      if (!hit[p]) unmatched->push_back(p);
+  }
+  return keep;
+}
+
+std::string ListColumns(const std::vector<std::string>& columns) {
+  constexpr std::size_t kShown = 12;
+  std::string out;
+  for (std::size_t i = 0; i < columns.size() && i < kShown; ++i) out += (i ? ", " : "") + columns[i];
+  if (columns.size() > kShown) out += ", ... (" + std::to_string(columns.size()) + " columns)";
+  return out;
+}
+
+void ColumnFilter::Begin(const std::vector<std::string>& columns) {
+  std::vector<std::string> names;
+  for (std::size_t k : keep_) names.push_back(columns.at(k));
+  row_.assign(keep_.size(), 0.0);
+  inner_.Begin(names);
+}
+
+void ColumnFilter::Row(const std::vector<double>& values) {
+  for (std::size_t i = 0; i < keep_.size(); ++i) row_[i] = values[keep_[i]];
+  inner_.Row(row_);
+}
+
+std::string ColumnUnit(const std::string& column, const std::map<std::string, std::string>& known) {
+  const auto it = known.find(column);
+  if (it != known.end()) return it->second;
+  if (column == "t_s") return "s";
+  if (column == "T") return "1";  // t u1 / L
+  const std::size_t dot = column.rfind('.');
+  const std::string last = dot == std::string::npos ? column : column.substr(dot + 1);
+  const bool vessel_field = dot != std::string::npos && column.find('.') == dot;  // "<v>.<field>"
+  if (vessel_field && (last == "u" || last == "v")) return "u1";
+  if (vessel_field && last == "r") return "rad/T";
+  if (column.rfind("rel.", 0) == 0 && (last == "ADX" || last == "ADY")) return "L";
+  static const std::pair<const char*, const char*> kSuffixes[] = {
+      {"_deg_s", "deg/s"}, {"_rad_s", "rad/s"}, {"_m_s", "m/s"}, {"_deg", "deg"},
+      {"_rad", "rad"},     {"_kt", "kn"},       {"_rps", "1/s"}, {"_L", "L"},
+      {"_m", "m"},         {"_s", "s"},         {"_N", "N"}};
+  for (const auto& [suffix, unit] : kSuffixes) {
+    const std::size_t n = std::strlen(suffix);
+    if (last.size() > n && last.compare(last.size() - n, n, suffix) == 0) return unit;
+  }
+  return "";
 }
 
 std::vector<double> MemoryRecorder::Column(const std::string& name) const {

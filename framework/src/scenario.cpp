@@ -625,6 +625,7 @@ struct ScenarioLoader {
 
 }  // namespace helmsman
 
+#include <cstdint>
 #include <cstring>
 
 #include "helmsman/simulator.hpp"
@@ -736,6 +737,7 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   std::vector<Ves> ves;
   std::vector<const Event*> events;
   std::vector<Inter> inters;
+  std::vector<std::size_t> continuous_laws;  // the guidance laws with a continuous part
   bool continuous = false, any_forces = false;
 
   // EvaluateOutputs() of `d` (defined below).
@@ -823,10 +825,18 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
 };
 
 namespace {
-// Bitwise equality of two command sets (an unset command is NaN, equal to itself here).
+// Bitwise equality of two command sets (an unset command is NaN, equal to itself here),
+// compared inline: these are one or two values, not worth a call to memcmp.
 inline bool SameCommands(const Commands& a, const Commands& b) {
-  return a.v.size() == b.v.size() &&
-         (a.v.empty() || std::memcmp(a.v.data(), b.v.data(), a.v.size() * sizeof(double)) == 0);
+  const std::size_t n = a.v.size();
+  if (n != b.v.size()) return false;
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint64_t x, y;
+    std::memcpy(&x, &a.v[k], sizeof x);
+    std::memcpy(&y, &b.v[k], sizeof y);
+    if (x != y) return false;
+  }
+  return true;
 }
 }  // namespace
 
@@ -851,8 +861,7 @@ HELMSMAN_HOT_INLINE void ScenarioData::Plan::Evaluate(ScenarioData& d, double Tn
     const WorldView& w = d.RefreshWorld(Tn);
     d.Measure(w);
     const auto& gs = d.scenario_.guidance();
-    for (std::size_t g = 0; g < gs.size(); ++g) {
-      if (!gs[g].model->HasContinuousPart()) continue;
+    for (std::size_t g : continuous_laws) {
       const std::size_t vi = gs[g].vessel;
       GuidanceContext c{Tn, w, vi, d.measurements[vi], vs[vi].channels};
       gs[g].model->EvaluateContinuous(c, d.guidance_memory[g].get(), d.cmd[vi]);
@@ -936,6 +945,8 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s), plan_(new Plan) {
                         !in.per_step});
   }
   p.continuous = s.has_continuous_guidance();
+  for (std::size_t g = 0; g < s.guidance().size(); ++g)
+    if (s.guidance()[g].model->HasContinuousPart()) p.continuous_laws.push_back(g);
 }
 
 void ScenarioData::ActuatorOutputs(double Tn, const std::vector<double>& xs) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <sstream>
@@ -276,9 +277,18 @@ void RecordRow(const Scenario& s, ScenarioData& d, const RecordPlan& plan, std::
                         std::to_string(plan.width) + " columns");
 }
 
+// Bitwise equality of two command sets (an unset command is NaN, equal to itself here),
+// compared inline: these are one or two values, not worth a call to memcmp.
 bool SameCommands(const Commands& a, const Commands& b) {
-  return a.v.size() == b.v.size() &&
-         (a.v.empty() || std::memcmp(a.v.data(), b.v.data(), a.v.size() * sizeof(double)) == 0);
+  const std::size_t n = a.v.size();
+  if (n != b.v.size()) return false;
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint64_t x, y;
+    std::memcpy(&x, &a.v[k], sizeof x);
+    std::memcpy(&y, &b.v[k], sizeof y);
+    if (x != y) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -324,6 +334,8 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
   for (const auto& in : ins) per_step_interactions = per_step_interactions || in.per_step;
   std::vector<char> continuous(gs.size());
   for (std::size_t g = 0; g < gs.size(); ++g) continuous[g] = gs[g].model->HasContinuousPart();
+  // Steps until each law's next sample (a countdown, not a division per law and step).
+  std::vector<int> until_sample(gs.size(), 0);
   std::vector<Commands> held_before = gs.empty() ? std::vector<Commands>{} : d.held;
 
   std::unique_ptr<RecordPlan> plan;
@@ -354,7 +366,7 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
       const bool last = d.step == nsteps;
       const bool record = rec && (d.step % ic.record_every == 0 || last);
       bool due = false;
-      for (const auto& g : gs) due = due || d.step % g.period_steps == 0;
+      for (int u : until_sample) due = due || u == 0;
       if (record || due || last || per_step_interactions || has_forces || !ms.empty()) {
         // Outputs, per-step models and guidance at T_k.
         if (!valid) {
@@ -376,7 +388,7 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
         }
         bool sampled = false, changed = false;
         for (std::size_t g = 0; g < gs.size(); ++g) {
-          if (d.step % gs[g].period_steps != 0) continue;
+          if (until_sample[g] != 0) continue;
           const std::size_t vi = gs[g].vessel;
           const WorldView& w = d.RefreshWorld(d.T);
           GuidanceContext c{d.T, w, vi, d.measurements[vi], vs[vi].channels};
@@ -403,6 +415,8 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
         }
       }
       if (last) break;
+      for (std::size_t g = 0; g < gs.size(); ++g)
+        until_sample[g] = until_sample[g] == 0 ? gs[g].period_steps - 1 : until_sample[g] - 1;
       if (progress && d.step % progress_stride == 0) progress(d.T);
       if (has_forces) {
         for (std::size_t i = 0; i < vs.size(); ++i)

@@ -1,9 +1,11 @@
 // Tests of the nonlinear_3dof hull model (plugins/nonlinear_3dof).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <string>
 
@@ -452,4 +454,41 @@ TEST(NonlinearPlugin, RegistersAndBuildsMariner) {
   direct.hull->Derivatives(0, x, s, b);
   for (int i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(a[i], b[i]);
   EXPECT_EQ(hull->States()[3].name, "u");
+}
+
+// ---------------------------------------------------------------------------------------
+// Forces() evaluates precompiled products from a table of powers (nonlinear_3dof.cpp). It must
+// give the plain term loop's numbers bit for bit: terms in any order of X, Y and N, powers
+// up to 5, constants, and the four variables mixed. Exact equality is the claim itself.
+TEST(NonlinearTermNames, ForcesEqualThePlainTermLoopBitwise) {
+  std::string y = kHeader;
+  y += "  Nddd: 45\n  Xuuuuu: -3.5\n  Y0: -4\n  Xuvrd: 93\n  N0uu: 3\n  Yvvvvr: 150\n  Xu: -184\n"
+       "  Nrrrrd: 7.25\n  Yd: 278\n  N0: 3\n  Xvv: -899\n  Yuuvd: 11\n  Nv: -264\n";
+  const Expansion e = Expansion::Read(ConfigNode::LoadString(y, "p.yaml"));
+  ASSERT_EQ(e.terms().size(), 14u);
+  auto ipow = [](double x, int n) {
+    double r = 1.0;
+    for (int i = 0; i < n; ++i) r *= x;
+    return r;
+  };
+  int compared = 0;
+  for (int i = 0; i < 200; ++i) {
+    const auto p = e.ToPrime(0.3 + 0.01 * i, 0.2 * std::sin(0.37 * i), 0.15 * std::cos(0.21 * i));
+    const double d = 0.6 * std::sin(0.13 * i + 0.4) - (i % 7 == 0 ? 0.6 : 0.0);
+    std::array<double, 3> ref{0, 0, 0};
+    for (const Term& t : e.terms())
+      ref[t.force] += t.coeff * ipow(p.u, t.pu) * ipow(p.v, t.pv) * ipow(p.r, t.pr) * ipow(d, t.pd);
+    const std::array<double, 3> f = e.Forces(p, d);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(std::memcmp(&f[k], &ref[k], sizeof(double)), 0) << "force " << k << " at " << i;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 600);
+}
+
+TEST(NonlinearTermNames, PowerAboveTheTableLimitIsError) {
+  const std::string msg = ErrorOf(std::string(kHeader) + "  Xuuuuuuuuuuuuuuuu: 1\n");  // u^16
+  EXPECT_NE(msg.find("bad.yaml:11:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("power above 15"), std::string::npos) << msg;
 }

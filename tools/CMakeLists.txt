@@ -34,7 +34,7 @@ endif()
 # when OpenMPI and Boost.MPI are installed (tools/setup installs them), on MPI ranks.
 add_library(helmsman_sweep STATIC sweep/sweep.cpp)
 target_include_directories(helmsman_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sweep)
-target_link_libraries(helmsman_sweep PUBLIC helmsman_core helmsman_optimize Boost::filesystem)
+target_link_libraries(helmsman_sweep PUBLIC helmsman_core helmsman_optimize helmsman_manoeuvre Boost::filesystem)
 target_sources(helmsman PRIVATE sweep_cmd.cpp)
 target_link_libraries(helmsman PRIVATE helmsman_sweep)
 find_package(MPI COMPONENTS CXX QUIET)

@@ -1,4 +1,4 @@
-// helmsman sweep SWEEP.yaml [--out DIR] [--threads N] [--stop-after N]
+// helmsman sweep SWEEP.yaml [--out DIR] [--threads N] [--stop-after N] [--format csv|hdf5]
 // On one machine the cases go to a thread pool; under mpirun (OpenMPI, Boost.MPI) they are
 // dealt dynamically to the ranks through a shared counter on rank 0 (MPI one-sided
 // fetch-and-add), so slow cases do not idle the others. Every finished case is appended to
@@ -19,27 +19,14 @@
 #include "commands.hpp"
 #include "helmsman/errors.hpp"
 #include "helmsman/output.hpp"
+#include "dealer.hpp"
 #include "sweep.hpp"
-
-#ifdef HELMSMAN_WITH_MPI
-#include <mpi.h>
-
-#include <boost/mpi/communicator.hpp>
-#include <boost/mpi/environment.hpp>
-#endif
 
 namespace po = boost::program_options;
 namespace fs = boost::filesystem;
 using namespace helmsman;
 
 namespace {
-
-// Started by mpirun/srun: OpenMPI, MPICH/Hydra and Slurm set these.
-bool UnderMpi() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
-    if (std::getenv(v)) return true;
-  return false;
-}
 
 class Progress {
  public:
@@ -76,12 +63,12 @@ class Progress {
 
 int CmdSweep(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs, bool quiet) {
   po::options_description od("sweep");
-  std::string out;
+  std::string out, format;
   int threads = 0;
   long stop_after = -1;
   std::vector<std::string> files;
   od.add_options()("out", po::value(&out))("threads", po::value(&threads))(
-      "stop-after", po::value(&stop_after))("file", po::value(&files));
+      "stop-after", po::value(&stop_after))("file", po::value(&files))("format", po::value(&format));
   po::positional_options_description pos;
   pos.add("file", -1);
   po::variables_map vm;
@@ -89,116 +76,67 @@ int CmdSweep(const std::vector<std::string>& args, const std::vector<std::string
   po::notify(vm);
   if (files.size() != 1) throw po::error("sweep needs exactly one SWEEP.yaml");
   if (vm.count("threads") && (threads < 1 || threads > 1024)) throw po::error("--threads must be in 1..1024");
+  if (vm.count("format") && format != "csv" && format != "hdf5")
+    throw po::error("--format must be csv or hdf5 (hdf5: results.h5 beside results.csv)");
 
-  const bool mpi = UnderMpi();
-#ifdef HELMSMAN_WITH_MPI
-  std::unique_ptr<boost::mpi::environment> env;
-  if (mpi) env = std::make_unique<boost::mpi::environment>();
-  boost::mpi::communicator world;
-  const int rank = mpi ? world.rank() : 0, size = mpi ? world.size() : 1;
-#else
-  if (mpi)
-    throw Error(
-        "helmsman sweep: started under mpirun, but this build has no MPI (install libboost-mpi-dev "
-        "and openmpi-bin: tools/setup does)");
-  const int rank = 0, size = 1;
-#endif
-  const sweep::Spec spec = sweep::LoadSpec(files[0]);
-  PluginHost host;
-  host.LoadSearchPath(plugin_dirs);
-  sweep::Validate(spec, host);
-  if (out.empty()) out = "out/sweeps/" + spec.name;
-  if (!threads) threads = mpi ? 1 : std::max(1u, std::thread::hardware_concurrency());
+  sweep::Dealer dealer("sweep");  // the cases' counter, on threads or MPI ranks (dealer.hpp)
+  return dealer.Run([&]() -> int {
+    const bool mpi = dealer.mpi();
+    const int rank = dealer.rank(), size = dealer.size();
+    sweep::Spec loaded = sweep::LoadSpec(files[0]);
+    if (vm.count("format")) loaded.hdf5 = format == "hdf5";  // overrides the file's `format:`
+    const sweep::Spec& spec = loaded;
+    PluginHost host;
+    host.LoadSearchPath(plugin_dirs);
+    sweep::Validate(spec, host);
+    if (out.empty()) out = "out/sweeps/" + spec.name;
+    if (!threads) threads = mpi ? 1 : std::max(1u, std::thread::hardware_concurrency());
 
-  // the journal: rank 0 (or the one process) checks the fingerprint first
-  std::unique_ptr<sweep::Journal> journal;
-  const std::string writer =
-      (mpi ? "rank" + std::to_string(rank) : std::string("proc")) + "-" + std::to_string(::getpid());
-  if (rank == 0) journal = std::make_unique<sweep::Journal>(out, spec, writer);
-#ifdef HELMSMAN_WITH_MPI
-  if (mpi) world.barrier();
-#endif
-  if (rank != 0) journal = std::make_unique<sweep::Journal>(out, spec, writer);
-  const auto done0 = sweep::ReadJournal(out, spec);
-  std::vector<std::size_t> pending;
-  for (std::size_t i = 0; i < spec.cases.size(); ++i)
-    if (!done0.count(i)) pending.push_back(i);
-#ifdef HELMSMAN_WITH_MPI
-  if (mpi) world.barrier();  // every rank has read the same journal before any appends
-#endif
-  if (rank == 0 && !quiet)
-    std::cerr << "sweep " << spec.name << ": " << spec.cases.size() << " cases, " << done0.size()
-              << " already done, " << pending.size() << " to run on "
-              << (mpi ? std::to_string(size) + " ranks" : std::to_string(threads) + " threads") << "\n";
-  Progress progress(spec.cases.size(), done0.size(), quiet || rank != 0);
-  std::mutex mu;
-  std::atomic<long> finished_here{0};
-  std::exception_ptr error;
+    // the journal: rank 0 (or the one process) checks the fingerprint first
+    std::unique_ptr<sweep::Journal> journal;
+    const std::string writer =
+        (mpi ? "rank" + std::to_string(rank) : std::string("proc")) + "-" + std::to_string(::getpid());
+    if (rank == 0) journal = std::make_unique<sweep::Journal>(out, spec, writer);
+    dealer.Barrier();
+    if (rank != 0) journal = std::make_unique<sweep::Journal>(out, spec, writer);
+    const auto done0 = sweep::ReadJournal(out, spec);
+    std::vector<std::size_t> pending;
+    for (std::size_t i = 0; i < spec.cases.size(); ++i)
+      if (!done0.count(i)) pending.push_back(i);
+    dealer.Barrier();  // every rank has read the same journal before any appends
+    if (rank == 0 && !quiet)
+      std::cerr << "sweep " << spec.name << ": " << spec.cases.size() << " cases, " << done0.size()
+                << " already done, " << pending.size() << " to run on "
+                << (mpi ? std::to_string(size) + " ranks" : std::to_string(threads) + " threads") << "\n";
+    Progress progress(spec.cases.size(), done0.size(), quiet || rank != 0);
+    std::atomic<long> finished_here{0};
 
-  // next(): the position in `pending` of the next case to run, or pending.size()
-  std::function<std::size_t()> next;
-  std::atomic<std::size_t> local{0};
-#ifdef HELMSMAN_WITH_MPI
-  MPI_Win win = MPI_WIN_NULL;
-  long* counter = nullptr;
-  if (mpi) {
-    MPI_Win_allocate(rank == 0 ? sizeof(long) : 0, sizeof(long), MPI_INFO_NULL, MPI_COMM_WORLD, &counter,
-                     &win);
-    if (rank == 0) {
-      MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, win);
-      *counter = 0;
-      MPI_Win_unlock(0, win);
-    }
-    world.barrier();
-    next = [&]() {
-      const long one = 1;
-      long got = 0;
-      MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, win);
-      MPI_Fetch_and_op(&one, &got, MPI_LONG, 0, 0, MPI_SUM, win);
-      MPI_Win_unlock(0, win);
-      return static_cast<std::size_t>(got);
-    };
-  }
-#endif
-  if (!next) next = [&]() { return local.fetch_add(1); };
-
-  auto worker = [&]() {
     try {
-      for (;;) {
-        if (stop_after >= 0 && finished_here.load() >= stop_after) return;
-        const std::size_t k = next();
-        if (k >= pending.size()) return;
-        sweep::CaseResult r = sweep::RunCase(spec, host, pending[k]);
-        std::lock_guard<std::mutex> lock(mu);
-        journal->Append(r);
-        ++finished_here;
-        progress.Done(r.ok, k + 1 + done0.size());
-      }
+      sweep::RunPool(
+          spec, host, pending, threads, [&]() { return dealer.Next(); },
+          [&]() { return stop_after >= 0 && finished_here.load() >= stop_after; },
+          [&](const sweep::CaseResult& r, std::size_t k) {
+            journal->Append(r);
+            ++finished_here;
+            progress.Done(r.ok, k + 1 + done0.size());
+          });
     } catch (...) {
-      std::lock_guard<std::mutex> lock(mu);
-      if (!error) error = std::current_exception();
+      progress.End();
+      throw;
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  progress.End();
-  if (error) std::rethrow_exception(error);
-#ifdef HELMSMAN_WITH_MPI
-  if (mpi) {
-    world.barrier();
-    MPI_Win_free(&win);
-  }
-#endif
-  journal.reset();
-  if (rank != 0) return 0;
-  const auto done = sweep::ReadJournal(out, spec);
-  sweep::WriteOutputs(out, spec, done);
-  std::size_t failed = 0;
-  for (const auto& [i, r] : done) failed += r.ok ? 0 : 1;
-  if (!quiet)
-    std::cout << "sweep " << spec.name << ": " << done.size() << "/" << spec.cases.size() << " cases done, "
-              << failed << " failed; wrote " << out << "/results.csv and " << out << "/summary.json\n";
-  if (done.size() < spec.cases.size()) return 130;  // stopped early (--stop-after): run again to finish
-  return 0;
+    progress.End();
+    dealer.Barrier();  // every rank has journaled its cases
+    journal.reset();
+    if (rank != 0) return 0;
+    const auto done = sweep::ReadJournal(out, spec);
+    sweep::WriteOutputs(out, spec, done);
+    std::size_t failed = 0;
+    for (const auto& [i, r] : done) failed += r.ok ? 0 : 1;
+    if (!quiet)
+      std::cout << "sweep " << spec.name << ": " << done.size() << "/" << spec.cases.size() << " cases done, "
+                << failed << " failed; wrote " << out << "/results.csv and " << out << "/summary.json"
+                << (spec.hdf5 ? " and " + out + "/results.h5" : "") << "\n";
+    if (done.size() < spec.cases.size()) return 130;  // stopped early (--stop-after): run again to finish
+    return 0;
+  });
 }

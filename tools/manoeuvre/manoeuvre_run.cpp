@@ -215,6 +215,46 @@ std::string ScenarioYaml(const HullInfo& h, const std::string& type, double dt_T
   return y.str();
 }
 
+void Measure(ManoeuvreRun& out, const HullInfo& h, const MemoryRecorder& mem, double time_scale_s,
+             const std::string& side, double check_deg) {
+  const std::string& type = out.type;
+  // The metrics read rudder angles relative to the trim rudder of the approach (the laws
+  // command trim + their standard angles), so that execute is the first non-zero command.
+  auto relative_to_trim = [&](Track& t) {
+    for (auto& d : t.rudder_deg) d -= h.approach.rudder_deg;
+    for (auto& d : t.cmd_rudder_deg) d -= h.approach.rudder_deg;
+  };
+  out.track = TrackFromRecorder(mem, "ship");
+  out.track.time_scale_s = time_scale_s;
+  relative_to_trim(out.track);
+  if (type == "turning_circle") {
+    out.turning = Turning(out.track);
+    out.metrics_json = ToJson(out.turning, time_scale_s);
+    out.imo = ImoTurning(out.turning);
+  } else if (type == "zigzag_10_10" || type == "zigzag_20_20") {
+    const bool ten = type == "zigzag_10_10";
+    out.zigzag = Zigzag(out.track, std::isfinite(check_deg) ? check_deg : ten ? 10.0 : 20.0);
+    out.metrics_json = ToJson(out.zigzag);
+    out.imo = ten ? ImoZigzag10(out.zigzag, h.L_over_V_s()) : ImoZigzag20(out.zigzag);
+  } else if (type == "pull_out") {
+    out.pull_out = PullOut(out.track);
+    Track o = TrackFromRecorder(mem, "ship_other");
+    o.time_scale_s = time_scale_s;
+    relative_to_trim(o);
+    out.pull_out_other = PullOut(o);
+    const double dr = std::fabs(out.pull_out.r_residual - out.pull_out_other.r_residual);
+    out.pull_out_stable = dr < 0.1 * std::fabs(out.pull_out.r_release);
+    out.metrics_json = "{\"" + side + "\": " + ToJson(out.pull_out) + ",\n    \"" +
+                       (side == "starboard" ? "port" : "starboard") + "\": " + ToJson(out.pull_out_other) +
+                       ",\n    \"residual_difference_per_T\": " + JsonNum(dr) +
+                       ", \"directionally_stable\": " + (out.pull_out_stable ? "true" : "false") + "}";
+  } else if (type == "spiral") {
+    out.spiral = Spiral(out.track);
+    out.metrics_json = ToJson(out.spiral);
+  }
+  out.imo_json = ToJson(out.imo);
+}
+
 ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string& type, double dt_T,
                           const std::string& run_dir, const std::string& side, double rudder_deg,
                           double sample_T) {
@@ -244,42 +284,8 @@ ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string
   RunResult r = Simulate(*s, *d, &tee);
   if (run_dir.empty()) fs::remove_all(dir);
   out.wall_s = r.wall_s;
-  // The metrics read rudder angles relative to the trim rudder of the approach (the laws
-  // command trim + their standard angles), so that execute is the first non-zero command.
-  auto relative_to_trim = [&](Track& t) {
-    for (auto& d : t.rudder_deg) d -= h.approach.rudder_deg;
-    for (auto& d : t.cmd_rudder_deg) d -= h.approach.rudder_deg;
-  };
-  out.track = TrackFromRecorder(mem, "ship");
-  out.track.time_scale_s = s->time_scale_s();
-  relative_to_trim(out.track);
+  Measure(out, h, mem, s->time_scale_s(), side);
   const double lv = h.L_over_V_s();
-  if (type == "turning_circle") {
-    out.turning = Turning(out.track);
-    out.metrics_json = ToJson(out.turning, s->time_scale_s());
-    out.imo = ImoTurning(out.turning);
-  } else if (type == "zigzag_10_10" || type == "zigzag_20_20") {
-    const bool ten = type == "zigzag_10_10";
-    out.zigzag = Zigzag(out.track, ten ? 10.0 : 20.0);
-    out.metrics_json = ToJson(out.zigzag);
-    out.imo = ten ? ImoZigzag10(out.zigzag, lv) : ImoZigzag20(out.zigzag);
-  } else if (type == "pull_out") {
-    out.pull_out = PullOut(out.track);
-    Track o = TrackFromRecorder(mem, "ship_other");
-    o.time_scale_s = s->time_scale_s();
-    relative_to_trim(o);
-    out.pull_out_other = PullOut(o);
-    const double dr = std::fabs(out.pull_out.r_residual - out.pull_out_other.r_residual);
-    out.pull_out_stable = dr < 0.1 * std::fabs(out.pull_out.r_release);
-    out.metrics_json = "{\"" + side + "\": " + ToJson(out.pull_out) + ",\n    \"" +
-                       (side == "starboard" ? "port" : "starboard") + "\": " + ToJson(out.pull_out_other) +
-                       ",\n    \"residual_difference_per_T\": " + JsonNum(dr) +
-                       ", \"directionally_stable\": " + (out.pull_out_stable ? "true" : "false") + "}";
-  } else if (type == "spiral") {
-    out.spiral = Spiral(out.track);
-    out.metrics_json = ToJson(out.spiral);
-  }
-  out.imo_json = ToJson(out.imo);
   if (!run_dir.empty()) {
     std::ostringstream j;
     j << "{\n  \"scenario\": \"" << JsonEscape(s->name()) << "\",\n  \"description\": \""

@@ -67,6 +67,12 @@ ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string
                           const std::string& run_dir, const std::string& side = "starboard",
                           double rudder_deg = kNaN, double sample_T = kNaN);
 
+// The metrics and the IMO checks of a run of ScenarioYaml(h, out.type, ..., side, ...) recorded in
+// `mem` (RunManoeuvre; helmsman sweep with a manoeuvre base). Rudder angles are read relative to
+// the approach's trim rudder. check_deg: the zig-zag's heading check (NaN: 10 or 20 by type).
+void Measure(ManoeuvreRun& out, const HullInfo& h, const MemoryRecorder& mem, double time_scale_s,
+             const std::string& side, double check_deg = kNaN);
+
 // The markdown report of a set of runs of one hull.
 std::string ReportMarkdown(const HullInfo& h, const std::vector<ManoeuvreRun>& runs, double dt_T,
                            const std::vector<std::string>& figures);

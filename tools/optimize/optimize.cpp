@@ -47,9 +47,9 @@ std::string Reason(const ConfigError& e) {
   throw ConfigError(file + ": error: " + key + ": " + what + (allowed.empty() ? "" : "; " + allowed));
 }
 
-// The --set overrides of the `set:` parameters at x.
+// The --set overrides of a candidate: the spec's own, then the `set:` parameters at x.
 std::vector<std::string> SetOverrides(const Spec& s, const std::vector<double>& x) {
-  std::vector<std::string> sets;
+  std::vector<std::string> sets = s.overrides;
   for (std::size_t i = 0; i < s.params.size(); ++i)
     if (!s.params[i].tunable) sets.push_back(s.params[i].path + "=" + Num17(x[i]));
   return sets;
@@ -247,11 +247,13 @@ std::unique_ptr<Scenario> LoadAtStart(const Spec& s, PluginHost& host) {
   try {
     return Scenario::Load(s.scenario_file, host, SetOverrides(s, x0));
   } catch (const ConfigError&) {
-    Scenario::Load(s.scenario_file, host);
+    Scenario::Load(s.scenario_file, host, s.overrides);
     for (const auto& p : s.params) {
       if (p.tunable) continue;
+      std::vector<std::string> one = s.overrides;
+      one.push_back(p.path + "=" + Num17(p.start));
       try {
-        Scenario::Load(s.scenario_file, host, {p.path + "=" + Num17(p.start)});
+        Scenario::Load(s.scenario_file, host, one);
       } catch (const ConfigError& e) {
         FailAt(p.node, "set", s.file,
                "the scenario " + s.scenario_file + " rejects --set " + p.path + " (at the start value " +
@@ -272,7 +274,7 @@ Objective::Objective(const Spec& spec, PluginHost& host) : spec_(spec), host_(ho
   // optimisation: with `set:` parameters, against the scenario at the start point.
   std::unique_ptr<Scenario> at_start;
   if (all_tunable_)
-    scenario_ = Scenario::Load(spec.scenario_file, host);
+    scenario_ = Scenario::Load(spec.scenario_file, host, spec.overrides);
   else
     at_start = LoadAtStart(spec, host);
   const Scenario& check = all_tunable_ ? *scenario_ : *at_start;
@@ -324,6 +326,11 @@ double Objective::Evaluate(const std::vector<double>& x) const {
 }
 
 void Objective::EvaluateBatch(const std::vector<std::vector<double>>& xs, std::vector<double>& f) const {
+  EvaluateBatch(xs, f, threads_);
+}
+
+void Objective::EvaluateBatch(const std::vector<std::vector<double>>& xs, std::vector<double>& f,
+                              int threads) const {
   const std::size_t n = xs.size();
   f.assign(n, 0.0);
   if (n == 0) return;
@@ -336,7 +343,7 @@ void Objective::EvaluateBatch(const std::vector<std::vector<double>>& xs, std::v
     for (const auto& x : xs)
       own.push_back(Scenario::Load(spec_.scenario_file, host_, SetOverrides(spec_, x)));
   auto scen = [&](std::size_t i) -> const Scenario& { return all_tunable_ ? *scenario_ : *own[i]; };
-  const std::size_t nt = std::min<std::size_t>(n, static_cast<std::size_t>(std::max(1, threads_)));
+  const std::size_t nt = std::min<std::size_t>(n, static_cast<std::size_t>(std::max(1, threads)));
   std::vector<std::exception_ptr> err(n);
   if (nt <= 1) {
     for (std::size_t i = 0; i < n; ++i) f[i] = Run(scen(i), xs[i]);

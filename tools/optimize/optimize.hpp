@@ -58,6 +58,9 @@ struct Spec {
   OptimTolerances tolerances;
   int threads = 0;   // 0: std::thread::hardware_concurrency()
   std::string text;  // the YAML text and the scenario text (fingerprint)
+  // --set overrides of the scenario under every candidate (a sweep case's, tools/sweep), before
+  // the `set:` parameters
+  std::vector<std::string> overrides;
 };
 
 // Reads and checks an optimisation file (strict keys, file:line:col errors). The optimizer
@@ -80,10 +83,13 @@ class Objective {
   double Evaluate(const std::vector<double>& x) const;
   // Costs of a batch, in parallel threads; the result does not depend on the thread count.
   void EvaluateBatch(const std::vector<std::vector<double>>& x, std::vector<double>& f) const;
+  // The same on `threads` threads (concurrent batches: helmsman optimize --restarts).
+  void EvaluateBatch(const std::vector<std::vector<double>>& x, std::vector<double>& f, int threads) const;
   OptimProblem Problem() const;  // bounds, start, names, budget, tolerances, evaluate
   const Spec& spec() const { return spec_; }
   const Scenario* scenario() const { return scenario_.get(); }
   void set_threads(int n) { threads_ = n; }
+  int threads() const { return threads_; }
 
  private:
   double Run(const Scenario& s, const std::vector<double>& x) const;

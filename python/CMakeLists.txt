@@ -50,7 +50,7 @@ file(RELATIVE_PATH _py_install_to_lib ${_py_install_abs}/helmsman ${CMAKE_INSTAL
 set(_pkg_dir ${CMAKE_BINARY_DIR}/python/helmsman)
 
 pybind11_add_module(_helmsman MODULE src/module.cpp)
-target_link_libraries(_helmsman PRIVATE helmsman_core helmsman_manoeuvre)
+target_link_libraries(_helmsman PRIVATE helmsman_core helmsman_manoeuvre helmsman_optimize helmsman_sweep)
 if(TARGET helmsman_warnings)
   target_link_libraries(_helmsman PRIVATE $<BUILD_INTERFACE:helmsman_warnings>)
 endif()
@@ -77,6 +77,9 @@ endforeach()
 # and the CLI, which the tests compare with, are targets of their own).
 add_custom_target(helmsman_python ALL DEPENDS ${_py_copies})
 add_dependencies(helmsman_python _helmsman)
+if(TARGET guidance_python)  # guidance laws written in Python (plugins/guidance_python)
+  add_dependencies(helmsman_python guidance_python)
+endif()
 
 install(TARGETS _helmsman LIBRARY DESTINATION ${HELMSMAN_PYTHON_INSTALL_DIR}/helmsman)
 install(FILES ${_py_sources} DESTINATION ${HELMSMAN_PYTHON_INSTALL_DIR}/helmsman)
@@ -99,6 +102,17 @@ if(HELMSMAN_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND} -E env ${_py_env}
             ${Python3_EXECUTABLE} ${_ex}/tune_autopilot.py --maxiter 12 --out ${CMAKE_CURRENT_BINARY_DIR}/examples/tune_autopilot
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_test(NAME python_example_walkthrough
+    COMMAND ${CMAKE_COMMAND} -E env ${_py_env}
+            ${Python3_EXECUTABLE} ${_ex}/walkthrough.py ${CMAKE_CURRENT_BINARY_DIR}/examples/walkthrough
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python_package python_example_reproduce_figure python_example_tune_autopilot
-    PROPERTIES LABELS python TIMEOUT 600)
+    python_example_walkthrough PROPERTIES LABELS python TIMEOUT 600)
+  # Every script of examples/python has a test above (a new example needs one).
+  file(GLOB _examples RELATIVE ${_ex} CONFIGURE_DEPENDS ${_ex}/*.py)
+  foreach(_e ${_examples})
+    if(NOT _e MATCHES "^(reproduce_figure|tune_autopilot|walkthrough|heading_law)\\.py$")
+      message(WARNING "examples/python/${_e} has no ctest test (python/CMakeLists.txt)")
+    endif()
+  endforeach()
 endif()

@@ -1,9 +1,9 @@
 # A 20 deg heading change of the nonlinear Mariner (hulls/mariner_nonlinear, Chislett and
 # Strom-Tejsen 1965) under the C++ heading autopilot `heading_pid` (plugins/guidance_heading_pid)
 # driving the rudder servo (stops and rate from the hull's URDF). The reference steps from 0 to
-# 20 deg (to starboard) at t = 10 s. examples/python/tune_autopilot.py tunes Kp and Kd_s
-# through set= overrides (guidance[0].Kp, guidance[0].Kd_s); the cost is the integral of
-# |heading_pid.error_deg| over t_s.
+# 20 deg (to starboard) at t = 10 s. examples/python/tune_autopilot.py tunes Kp and Kd_s of
+# the same law written in Python (mariner_nonlinear_heading_20_python.yaml) through set=
+# overrides; the cost is the integral of |heading_pid.error_deg| over t_s.
 #
 # L/u1 = 20.85 s, so t_end_s = 250 s is 12 T; dt_T = 0.02 (0.42 s); the autopilot is sampled
 # every 0.04 T (0.83 s).

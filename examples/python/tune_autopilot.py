@@ -1,15 +1,20 @@
 #!/usr/bin/env python3
-"""Tunes a heading autopilot on the nonlinear Mariner with scipy.optimize (Nelder-Mead).
+"""Tunes a heading autopilot written in Python on the nonlinear Mariner with scipy.optimize
+(Nelder-Mead).
 
-The autopilot is the C++ guidance law `heading_pid` (plugins/guidance_heading_pid) of the
-scenario mariner_nonlinear_heading_20.yaml beside this file: a 20 deg heading change at
-t = 10 s through the rudder servo. (Guidance laws written in Python are item 3 of issue 13
-and do not exist yet; the gains are set through set= overrides instead.)
+The autopilot is the class HeadingPID of heading_law.py beside this file, a guidance law of
+`type: python` (plugins/guidance_python) in the scenario
+mariner_nonlinear_heading_20_python.yaml: a 20 deg heading change at t = 10 s through the
+rudder servo. Each evaluation loads the scenario with the candidate gains as set= overrides
+of the law's params (guidance[0].params.Kp, guidance[0].params.Kd_s) and runs it; the law
+is sampled every 0.04 T (0.83 s) by the C++ simulator, which calls its update() method.
+(HeadingPID is the C++ heading_pid written in Python: mariner_nonlinear_heading_20.yaml,
+with the C++ law, gives the same costs.)
 
     cost(Kp, Kd_s) = integral over t of |heading error| dt     (deg s)
 
-from the recorded column heading_pid.error_deg (deg) and t_s (s). The optimiser works on
-log(Kp), log(Kd_s), so that the gains stay positive; Kp is in rudder deg per deg of heading
+from the recorded column heading_pid.error_deg (deg; the law's `id:` is heading_pid) and
+t_s (s). The optimiser works on log(Kp), log(Kd_s), so that the gains stay positive; Kp is in rudder deg per deg of heading
 error, Kd_s in rudder deg per deg/s of yaw rate.
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/tune_autopilot.py --maxiter 30 --out out/tune
@@ -23,13 +28,13 @@ from scipy.optimize import minimize
 
 import helmsman
 
-SCENARIO = pathlib.Path(__file__).resolve().parent / "mariner_nonlinear_heading_20.yaml"
+SCENARIO = pathlib.Path(__file__).resolve().parent / "mariner_nonlinear_heading_20_python.yaml"
 START = {"Kp": 1.0, "Kd_s": 10.0}  # the scenario's own gains
 
 
 def run(Kp, Kd_s):
     """One run with the given gains; returns the Result."""
-    return helmsman.load(SCENARIO, set={"guidance[0].Kp": Kp, "guidance[0].Kd_s": Kd_s}).run()
+    return helmsman.load(SCENARIO, set={"guidance[0].params.Kp": Kp, "guidance[0].params.Kd_s": Kd_s}).run()
 
 
 def cost(res):
@@ -80,7 +85,7 @@ def main():
         for ax in (ax1, ax2):
             ax.grid(True, alpha=0.3)
             ax.legend(fontsize=8)
-        ax1.set_title("Nonlinear Mariner, heading_pid tuned by Nelder-Mead (IAE)")
+        ax1.set_title("Nonlinear Mariner, a Python heading autopilot tuned by Nelder-Mead (IAE)")
         fig.savefig(out / "tune_autopilot.png", dpi=100, bbox_inches="tight")
         print(f"wrote {out / 'tune_autopilot.png'}")
 

@@ -38,19 +38,21 @@ from helmsman.Error.
 
 Runs and manoeuvres release the GIL: Python threads can run scenarios in parallel.
 """
+import csv
 import difflib
 import json
 import numbers
 import os
+import tempfile
 
 import numpy as np
 
 from ._helmsman import ConfigError, Error, InternalError, NumericalError, PluginError
 from . import _helmsman
 
-__all__ = ["load", "Scenario", "Result", "manoeuvre", "manoeuvre_types", "plugins",
-           "loaded_plugin_dirs", "Error", "ConfigError", "PluginError", "NumericalError",
-           "InternalError"]
+__all__ = ["load", "Scenario", "Result", "manoeuvre", "manoeuvre_types", "optimize",
+           "OptimizeResult", "sweep", "SweepResult", "plugins", "loaded_plugin_dirs", "Error",
+           "ConfigError", "PluginError", "NumericalError", "InternalError"]
 
 
 def _yaml_value(value):
@@ -253,6 +255,169 @@ def manoeuvre(hull, type="turning_circle", side="starboard", dt_T=0.02, plugin_d
     out.setdefault("side", side)
     out["wall_s"] = raw["wall_s"]
     return out
+
+
+def optimize(file, threads=None, plugin_dirs=()):
+    """Runs the optimiser of an optimisation file (configs/optimize/README.md; as `helmsman
+    optimize FILE --threads N`, the same library code) and returns an OptimizeResult. The
+    candidates of a batch run in parallel threads on one loaded scenario; the GIL is released.
+    Nothing is written (the CLI keeps history.csv, a checkpoint and restarts); Ctrl-C raises
+    KeyboardInterrupt after the current batch.
+
+    file    -- the optimisation YAML: a scenario, tunable parameters with bounds and start, a
+               cost from recorded signals (IAE, ITAE, ISE, ITSE over a window), an optimiser
+               (box_complex, nlopt:<ALGORITHM>)
+    threads -- threads for the evaluations (default: the file's `threads:`, else one per core)
+    """
+    if threads is not None and (int(threads) != threads or threads < 1):
+        raise ValueError(f"threads = {threads!r} must be a whole number >= 1 (or None)")
+    raw = _helmsman.optimize(os.fspath(file), int(threads or 0), _dirs(plugin_dirs))
+    return OptimizeResult(raw)
+
+
+class OptimizeResult:
+    """The result of optimize().
+
+    name, file, scenario -- the optimisation's name, its file and its scenario file
+    optimizer    -- the optimiser, as best.json's "optimizer" describes it
+    parameters   -- list of dicts: name, lower, upper, start, tunable (the file's parameters,
+                    in their units, e.g. a gain in rudder deg per deg)
+    best         -- {parameter name: value} of the best point (best.json's "best")
+    x            -- the best point as a numpy float64 array, in the order of parameters
+    cost         -- its cost (the file's cost: e.g. IAE in signal units times T)
+    evaluations, trials, code, termination, success -- as in best.json
+    history      -- {"evaluation", <parameter names...>, "cost"}: numpy arrays, one value per
+                    evaluation in the optimiser's order (history.csv of the CLI)
+    wall_s       -- wall-clock time of the optimisation, seconds
+    """
+
+    def __init__(self, raw):
+        self.name = raw["name"]
+        self.file = raw["file"]
+        self.scenario = raw["scenario"]
+        self.optimizer = raw["optimizer"]
+        self.parameters = [dict(p) for p in raw["parameters"]]
+        names = [p["name"] for p in self.parameters]
+        self.x = np.asarray(raw["x"], dtype=np.float64)
+        self.best = {n: float(v) for n, v in zip(names, self.x)}
+        self.cost = float(raw["cost"])
+        self.evaluations = int(raw["evaluations"])
+        self.trials = int(raw["trials"])
+        self.code = int(raw["code"])
+        self.termination = str(raw["termination"])
+        self.success = bool(raw["success"])
+        self.wall_s = float(raw["wall_s"])
+        hx = np.asarray(raw["history_x"], dtype=np.float64).reshape(-1, len(names))
+        self.history = {"evaluation": np.arange(1, len(hx) + 1, dtype=np.float64)}
+        for j, n in enumerate(names):
+            self.history[n] = hx[:, j].copy()
+        self.history["cost"] = np.asarray(raw["history_cost"], dtype=np.float64)
+
+    def __repr__(self):
+        best = ", ".join(f"{k}={v:.6g}" for k, v in self.best.items())
+        return f"<helmsman.OptimizeResult {self.name!r}: cost {self.cost:.6g} at {best}; {self.evaluations} evaluations>"
+
+
+def sweep(file, out=None, threads=None, plugin_dirs=()):
+    """Runs a sweep file (tools/sweep/README.md; as `helmsman sweep FILE --out DIR --threads
+    N`, the same library code: the cases on a pool of threads, the GIL released) and returns a
+    SweepResult with the results table and the statistics.
+
+    out     -- the output directory: results.csv, summary.json and journal/ as the CLI writes
+               them; a sweep stopped (Ctrl-C: KeyboardInterrupt after the running cases) and
+               started again with the same out runs only the missing cases. None: a temporary
+               directory, removed afterwards.
+    threads -- threads (default one per core)
+    """
+    if threads is not None and (int(threads) != threads or not 1 <= threads <= 1024):
+        raise ValueError(f"threads = {threads!r} must be a whole number in 1..1024 (or None)")
+    file = os.fspath(file)
+    if out is None:
+        with tempfile.TemporaryDirectory(prefix="helmsman_sweep_") as tmp:
+            raw = _helmsman.sweep(file, tmp, int(threads or 0), _dirs(plugin_dirs))
+            return SweepResult(raw, tmp, keep_out=False)
+    out = os.fspath(out)
+    raw = _helmsman.sweep(file, out, int(threads or 0), _dirs(plugin_dirs))
+    return SweepResult(raw, out, keep_out=True)
+
+
+def _column(values):
+    """A results.csv column as a float64 array, or a str array if some value is not a number."""
+    try:
+        return np.array([float(v) for v in values], dtype=np.float64)
+    except ValueError:
+        return np.array(values, dtype=str)
+
+
+class SweepResult:
+    """The result of sweep(): the table of results.csv and the statistics of summary.json.
+
+    name, file   -- the sweep's name and file
+    out          -- its output directory (None for a temporary one)
+    columns      -- the results.csv column names, in order: case, the inputs (--set keys), the
+                    seeds, the metrics (final.<column>, max_abs.<column>, cost.<name>,
+                    events, collision_warnings), status, reason, wall_s
+    result[name] -- one column, one value per case in case order: numpy float64 arrays (the
+                    metrics in the units of their recorded columns, wall_s in seconds), str
+                    arrays for status ("ok"/"failed"), reason, and for inputs that are words
+    summary      -- summary.json as a dict: {"sweep", "file", "cases", "finished", "failures",
+                    "seed", "metrics": {name: {count, mean, sd, min, max, q05, q25, median,
+                    q75, q95}}}
+    cases, finished, failed -- case counts
+    to_dict(), to_pandas()  -- the table
+    """
+
+    def __init__(self, raw, out, keep_out):
+        self.name = raw["name"]
+        self.file = raw["file"]
+        self.out = out if keep_out else None
+        self.cases = int(raw["cases"])
+        self.finished = int(raw["finished"])
+        self.failed = int(raw["failed"])
+        with open(os.path.join(out, "results.csv"), newline="") as f:
+            rows = list(csv.reader(f))
+        self.columns = rows[0]
+        body = rows[1:]
+        self._data = {}
+        for j, n in enumerate(self.columns):
+            values = [r[j] if j < len(r) else "" for r in body]
+            self._data[n] = np.array(values, dtype=str) if n in ("status", "reason") else _column(values)
+        for a in self._data.values():
+            a.flags.writeable = False
+        with open(os.path.join(out, "summary.json")) as f:
+            self.summary = json.load(f)
+
+    def __getitem__(self, name):
+        try:
+            return self._data[name]
+        except KeyError:
+            close = difflib.get_close_matches(str(name), self.columns, n=5)
+            hint = f"; did you mean {', '.join(close)}?" if close else ""
+            raise KeyError(f"no column {name!r}{hint} (SweepResult.columns lists them)") from None
+
+    def __contains__(self, name):
+        return name in self._data
+
+    def __len__(self):
+        """The number of cases in the table."""
+        return len(self._data[self.columns[0]]) if self.columns else 0
+
+    def keys(self):
+        return list(self.columns)
+
+    def to_dict(self):
+        return {n: self._data[n].copy() for n in self.columns}
+
+    def to_pandas(self):
+        try:
+            import pandas
+        except ImportError as e:
+            raise ImportError("SweepResult.to_pandas() needs pandas (Debian: apt-get install python3-pandas); "
+                              "SweepResult.to_dict() gives the same columns as numpy arrays") from e
+        return pandas.DataFrame(self.to_dict(), columns=self.columns)
+
+    def __repr__(self):
+        return f"<helmsman.SweepResult {self.name!r}: {self.finished}/{self.cases} cases, {self.failed} failed>"
 
 
 def plugins(plugin_dirs=()):

@@ -10,6 +10,9 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/filesystem.hpp>
 
+#include <unistd.h>
+
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <memory>
@@ -17,6 +20,7 @@
 #include <set>
 #include <shared_mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "helmsman/errors.hpp"
@@ -25,6 +29,8 @@
 #include "helmsman/scenario.hpp"
 #include "helmsman/simulator.hpp"
 #include "manoeuvre_run.hpp"
+#include "optimize.hpp"
+#include "sweep.hpp"
 
 // Set by python/CMakeLists.txt.
 #ifndef HELMSMAN_PY_BUILD_MODULE_DIR
@@ -108,11 +114,14 @@ void LoadPluginsLocked(Host& h, const std::vector<std::string>& extra) {
 }
 
 // What the loader skipped since the last call, as Python RuntimeWarnings (GIL held).
+// The mutex is only ever taken with the GIL released: a thread that holds it may need the GIL
+// (a guidance law written in Python, plugins/guidance_python, loads and runs under it).
 void ReportPluginWarnings() {
   Host& h = TheHost();
   std::vector<std::string> fresh;
   {
-    std::shared_lock<std::shared_mutex> lock(h.mutex);
+    py::gil_scoped_release nogil;
+    std::unique_lock<std::shared_mutex> lock(h.mutex);  // warnings_reported changes
     const auto& w = h.host.warnings();
     for (std::size_t i = h.warnings_reported; i < w.size(); ++i) fresh.push_back(w[i]);
     h.warnings_reported = w.size();
@@ -284,9 +293,14 @@ std::unique_ptr<LoadedScenario> Load(const std::string& path, const std::vector<
 py::list Plugins(const std::vector<std::string>& plugin_dirs) {
   EnsurePlugins(plugin_dirs);
   Host& h = TheHost();
-  std::shared_lock<std::shared_mutex> lock(h.mutex);
+  std::vector<Registry::Entry> entries;
+  {
+    py::gil_scoped_release nogil;
+    std::shared_lock<std::shared_mutex> lock(h.mutex);
+    entries = h.host.registry().entries();
+  }
   py::list out;
-  for (const auto& e : h.host.registry().entries()) {
+  for (const auto& e : entries) {
     py::dict d;
     d["interface"] = e.interface_name;
     d["type"] = e.type_name;
@@ -299,6 +313,7 @@ py::list Plugins(const std::vector<std::string>& plugin_dirs) {
 
 std::vector<std::string> LoadedPluginDirs() {
   Host& h = TheHost();
+  py::gil_scoped_release nogil;
   std::shared_lock<std::shared_mutex> lock(h.mutex);
   return h.dirs;
 }
@@ -361,6 +376,153 @@ py::dict Manoeuvre(const std::string& hull, const std::string& type, const std::
   return out;
 }
 
+// ---------------------------------------------------------------------------------------
+// helmsman optimize OPT.yaml, in memory: the library of tools/optimize (LoadSpec, Objective,
+// the optimiser of the file), as the CLI runs it without --out files, checkpoint or restarts.
+// Returns {"name", "file", "scenario", "optimizer", "parameters" [{name, lower, upper, start,
+// tunable}], "x", "cost", "evaluations", "trials", "code", "termination", "success",
+// "history_x" (float64, shape (evaluations, parameters)), "history_cost", "wall_s"}.
+py::dict Optimize(const std::string& path, int threads, const std::vector<std::string>& plugin_dirs) {
+  EnsurePlugins(plugin_dirs);
+  optimize::Spec spec;
+  std::string optimizer;
+  OptimResult r;
+  std::vector<std::vector<double>> hx;
+  std::vector<double> hf;
+  bool interrupted = false;
+  double wall = 0;
+  {
+    py::gil_scoped_release nogil;
+    Host& h = TheHost();
+    // exclusive: the objective loads scenarios (which may list `plugins:`)
+    std::unique_lock<std::shared_mutex> lock(h.mutex);
+    optimize::Loaded L = optimize::LoadSpec(path, h.host);
+    optimize::Objective obj(L.spec, h.host);
+    if (threads > 0) obj.set_threads(threads);
+    OptimProblem p = obj.Problem();
+    p.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<double>& f) {
+      obj.EvaluateBatch(xs, f);
+      hx.insert(hx.end(), xs.begin(), xs.end());
+      hf.insert(hf.end(), f.begin(), f.end());
+      py::gil_scoped_acquire gil;  // Ctrl-C between batches
+      if (PyErr_CheckSignals() != 0) throw Interrupted{};
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      r = L.optimizer->Minimize(p);
+    } catch (const Interrupted&) {
+      interrupted = true;
+    }
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    spec = L.spec;
+    optimizer = L.optimizer->Describe();
+  }
+  if (interrupted) throw py::error_already_set();
+  py::list params;
+  for (const auto& q : spec.params) {
+    py::dict d;
+    d["name"] = q.name;
+    d["lower"] = q.lower;
+    d["upper"] = q.upper;
+    d["start"] = q.start;
+    d["tunable"] = q.tunable;
+    params.append(d);
+  }
+  const std::size_t n = hf.size(), m = spec.params.size();
+  py::array_t<double> arr(std::vector<py::ssize_t>{static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(m)});
+  auto a = arr.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < m && j < hx[i].size(); ++j)
+      a(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = hx[i][j];
+  py::dict out;
+  out["name"] = spec.name;
+  out["file"] = spec.file;
+  out["scenario"] = spec.scenario_file;
+  out["optimizer"] = optimizer;
+  out["parameters"] = params;
+  out["x"] = Array(r.x);
+  out["cost"] = r.f;
+  out["evaluations"] = r.evaluations;
+  out["trials"] = r.trials;
+  out["code"] = r.code;
+  out["termination"] = r.reason;
+  out["success"] = r.success;
+  out["history_x"] = arr;
+  out["history_cost"] = Array(hf);
+  out["wall_s"] = wall;
+  return out;
+}
+
+// helmsman sweep SWEEP.yaml --out DIR --threads N: the library of tools/sweep (LoadSpec,
+// Validate, the journal, RunPool, WriteOutputs), writing DIR/results.csv and DIR/summary.json
+// as the CLI does (and resuming from DIR/journal as it does). The pool runs on its own
+// thread while this one looks at Python's signals every 0.1 s: Ctrl-C stops the sweep after
+// the running cases (their rows are in the journal) and raises KeyboardInterrupt.
+// Returns {"name", "file", "out", "cases", "finished", "failed", "resumed"}.
+py::dict Sweep(const std::string& path, const std::string& out, int threads,
+               const std::vector<std::string>& plugin_dirs) {
+  EnsurePlugins(plugin_dirs);
+  static std::atomic<int> calls{0};
+  const std::string writer = "python-" + std::to_string(::getpid()) + "-" + std::to_string(calls++);
+  std::string name;
+  std::size_t cases = 0, finished = 0, failed = 0, resumed = 0;
+  bool interrupted = false;
+  {
+    py::gil_scoped_release nogil;
+    Host& h = TheHost();
+    std::unique_lock<std::shared_mutex> lock(h.mutex);  // cases load scenarios
+    const sweep::Spec spec = sweep::LoadSpec(path);
+    sweep::Validate(spec, h.host);
+    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    sweep::Journal journal(out, spec, writer);
+    const auto done0 = sweep::ReadJournal(out, spec);
+    std::vector<std::size_t> pending;
+    for (std::size_t i = 0; i < spec.cases.size(); ++i)
+      if (!done0.count(i)) pending.push_back(i);
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
+    std::exception_ptr error;
+    std::thread pool([&]() {
+      try {
+        sweep::RunPool(
+            spec, h.host, pending, threads, [&]() { return next.fetch_add(1); },
+            [&]() { return stop.load(); },
+            [&](const sweep::CaseResult& r, std::size_t) { journal.Append(r); });
+      } catch (...) {
+        error = std::current_exception();
+      }
+      stop = true;
+    });
+    while (!stop.load()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      py::gil_scoped_acquire gil;
+      if (!interrupted && PyErr_CheckSignals() != 0) {
+        interrupted = true;
+        stop = true;
+      }
+    }
+    pool.join();
+    if (error && !interrupted) std::rethrow_exception(error);
+    const auto done = sweep::ReadJournal(out, spec);
+    if (!interrupted) sweep::WriteOutputs(out, spec, done);
+    name = spec.name;
+    cases = spec.cases.size();
+    finished = done.size();
+    resumed = done0.size();
+    for (const auto& [i, r] : done) failed += r.ok ? 0 : 1;
+  }
+  if (interrupted) throw py::error_already_set();
+  py::dict d;
+  d["name"] = name;
+  d["file"] = path;
+  d["out"] = out;
+  d["cases"] = cases;
+  d["finished"] = finished;
+  d["failed"] = failed;
+  d["resumed"] = resumed;
+  return d;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_helmsman, m) {
@@ -391,4 +553,8 @@ PYBIND11_MODULE(_helmsman, m) {
   m.def("manoeuvre_types", &manoeuvre::ManoeuvreTypes, "The standard manoeuvre types.");
   m.def("manoeuvre", &Manoeuvre, py::arg("hull"), py::arg("type"), py::arg("side"), py::arg("dt_T"),
         py::arg("plugin_dirs"), "Runs one standard manoeuvre (GIL released); returns the raw result dict.");
+  m.def("optimize", &Optimize, py::arg("path"), py::arg("threads"), py::arg("plugin_dirs"),
+        "Runs the optimiser of an optimisation file (GIL released); returns the raw result dict.");
+  m.def("sweep", &Sweep, py::arg("path"), py::arg("out"), py::arg("threads"), py::arg("plugin_dirs"),
+        "Runs a sweep into the directory out (GIL released); returns the raw result dict.");
 }

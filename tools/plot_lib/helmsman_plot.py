@@ -1,7 +1,7 @@
 """Thesis-style plotting of Helmsman run directories.
 
-A run directory holds ``timeseries.csv`` (header row, then numeric rows) and
-``summary.json``.  The figures imitate the plots of J. J. Uhrin's 1976 NPS
+A run directory holds ``timeseries.csv`` (header row, then numeric rows) or
+``timeseries.h5`` (``helmsman run --format hdf5``), and ``summary.json``.  The figures imitate the plots of J. J. Uhrin's 1976 NPS
 thesis: black-and-white line plots, gridded, labelled axes with units, and a
 title carrying the scenario name.
 
@@ -97,6 +97,54 @@ def _load_timeseries(path):
     return columns
 
 
+def _load_timeseries_h5(path):
+    """The columns of a timeseries.h5 (`helmsman run --format hdf5`): one float64 dataset per
+    column, the root attribute 'columns' giving their order."""
+    try:
+        import h5py
+    except ImportError as exc:
+        raise RunError(path, "reading HDF5 needs h5py (Debian: apt-get install python3-h5py): %s" % exc)
+    try:
+        with h5py.File(path, "r") as f:
+            if "columns" not in f.attrs:
+                raise RunError(path, "not a helmsman output file (no 'columns' attribute)")
+            header = [n.decode() if isinstance(n, bytes) else str(n) for n in f.attrs["columns"]]
+            columns = {}
+            for h in header:
+                if h not in f:
+                    raise RunError(path, "the column '%s' listed in 'columns' has no dataset" % h)
+                columns[h] = np.asarray(f[h][...], dtype=float)
+    except OSError as exc:
+        raise RunError(path, "cannot read as HDF5 (%s)" % exc)
+    for name in REQUIRED_COLUMNS:
+        if name not in columns:
+            raise RunError(path, "missing required column '%s'" % name)
+    if len(columns["t_s"]) == 0:
+        raise RunError(path, "no data rows")
+    if any(len(v) != len(columns["t_s"]) for v in columns.values()):
+        raise RunError(path, "columns of different lengths")
+    if not np.all(np.isfinite(columns["t_s"])):
+        raise RunError(path, "column 't_s' has non-finite values")
+    return columns
+
+
+def timeseries_file(run_dir):
+    """The recorded time series of a run directory: timeseries.csv, else timeseries.h5, else
+    None."""
+    for name in ("timeseries.csv", "timeseries.h5"):
+        path = os.path.join(run_dir, name)
+        if os.path.exists(path):
+            return path
+    return None
+
+
+def load_timeseries(path):
+    """The columns of a timeseries.csv or timeseries.h5 file: {name: float numpy array}."""
+    if path.endswith((".h5", ".hdf5")):
+        return _load_timeseries_h5(path)
+    return _load_timeseries(path)
+
+
 def _load_summary(path):
     try:
         with open(path) as fh:
@@ -125,12 +173,19 @@ def _load_summary(path):
 def load_run(run_dir):
     """Return (columns, summary) for a run directory.
 
-    columns maps each CSV header name to a float numpy array; summary is the
-    parsed summary.json object.  Raises RunError on any input problem.
+    columns maps each CSV header name (or HDF5 dataset of timeseries.h5, when the
+    directory has no timeseries.csv) to a float numpy array; summary is the parsed
+    summary.json object.  Raises RunError on any input problem.
     """
-    columns = _load_timeseries(os.path.join(run_dir, "timeseries.csv"))
+    path = timeseries_file(run_dir) or os.path.join(run_dir, "timeseries.csv")
+    columns = load_timeseries(path)
     summary = _load_summary(os.path.join(run_dir, "summary.json"))
     return columns, summary
+
+
+def load_run_summary(run_dir):
+    """The parsed summary.json of a run directory.  Raises RunError."""
+    return _load_summary(os.path.join(run_dir, "summary.json"))
 
 
 # --------------------------------------------------------------------------

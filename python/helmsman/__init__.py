@@ -49,6 +49,7 @@ import numpy as np
 
 from ._helmsman import ConfigError, Error, InternalError, NumericalError, PluginError
 from . import _helmsman
+from .output import read_output  # timeseries.h5 or .csv of `helmsman run` (output.py)
 
 __all__ = ["load", "Scenario", "Result", "manoeuvre", "manoeuvre_types", "optimize",
            "OptimizeResult", "sweep", "SweepResult", "plugins", "loaded_plugin_dirs", "Error",

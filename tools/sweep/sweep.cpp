@@ -735,7 +735,10 @@ Journal::Journal(const std::string& dir, const Spec& s, const std::string& write
 }
 
 Journal::~Journal() {
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ >= 0) {
+    ::fdatasync(fd_);
+    ::close(fd_);
+  }
 }
 
 void Journal::Append(const CaseResult& r) {
@@ -747,10 +750,17 @@ void Journal::Append(const CaseResult& r) {
   }
   const std::string line = r.row + "," + Num(r.wall_s) + "\n";
   // one write per line (O_APPEND): a kill leaves whole lines, or a last partial one that
-  // ReadJournal skips; fdatasync so that a finished case survives a crash of the machine
+  // ReadJournal skips. A killed process loses nothing write() has taken (the kernel holds
+  // it); fdatasync, for a crash of the machine, at most once a second and at the end, so a
+  // crash loses at most the last second's cases (a resume runs them again). A sync per case
+  // (about 6 ms on a virtual disk, under the pool's lock) was the sweep's serial section.
   if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
     throw Error("cannot write the journal " + file_);
-  ::fdatasync(fd_);
+  const auto now = std::chrono::steady_clock::now();
+  if (now - synced_ >= std::chrono::seconds(1)) {
+    ::fdatasync(fd_);
+    synced_ = now;
+  }
 }
 
 std::map<std::size_t, CaseResult> ReadJournal(const std::string& dir, const Spec& s) {

@@ -3,6 +3,7 @@
 // statistics. The same cases give the same rows on 1 thread, N threads and N MPI ranks:
 // every random number of a case derives from the master seed and the case index.
 #pragma once
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -111,7 +112,8 @@ void RunPool(const Spec& s, PluginHost& host, const std::vector<std::size_t>& pe
              const std::function<std::size_t()>& next, const std::function<bool()>& stop,
              const std::function<void(const CaseResult&, std::size_t)>& done);
 
-// The journal: DIR/journal/<writer>.csv lines "row,wall_s", appended and flushed per case;
+// The journal: DIR/journal/<writer>.csv lines "row,wall_s", one write per case (synced to disk
+// at most once a second and at the end);
 // DIR/journal/fingerprint holds a hash of the sweep and scenario texts.
 class Journal {
  public:
@@ -123,6 +125,7 @@ class Journal {
  private:
   std::string dir_, file_;
   int fd_ = -1;
+  std::chrono::steady_clock::time_point synced_ = std::chrono::steady_clock::now();  // last fdatasync
 };
 
 // Finished cases found in every journal file of DIR (any writer, any earlier run), by index.

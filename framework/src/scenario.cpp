@@ -12,6 +12,7 @@ namespace helmsman {
 // Loading
 
 struct ScenarioLoader {
+  ScenarioLoader(Scenario& scenario, const Registry& registry) : s(scenario), reg(registry) {}
   Scenario& s;
   const Registry& reg;
   // The YAML nodes of the components, for errors found when the channels are connected.
@@ -650,7 +651,7 @@ std::unique_ptr<Scenario> Scenario::Load(const std::string& path, PluginHost& ho
     if (!loaded) host.LoadLibrary(lp.lexically_normal().string());
     s->plugin_libraries_.push_back(lp.lexically_normal().string());
   }
-  ScenarioLoader{*s, host.registry()}.Load(root);
+  ScenarioLoader(*s, host.registry()).Load(root);
   return s;
 }
 

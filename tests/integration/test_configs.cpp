@@ -87,7 +87,9 @@ TEST(Configs, EveryConfigLoadsAndRunsAShortHorizon) {
       for (const char* k : {"x_L", "y_L", "psi_deg", "u", "v", "r", "speed_kt"})
         EXPECT_TRUE(has(v.name + "." + k)) << v.name << "." << k;
       const bool thesis_hull = v.hull_type == "linear_3dof" || v.hull_type == "nonlinear_3dof";
-      if (thesis_hull) EXPECT_TRUE(has(v.name + ".rudder_deg")) << v.name;
+      if (thesis_hull) {
+        EXPECT_TRUE(has(v.name + ".rudder_deg")) << v.name;
+      }
     }
     // Rows: every record_every-th step and the last one.
     const long n = run->result.steps, k = s.integrator().record_every;

@@ -424,7 +424,9 @@ TEST(NonlinearMariner, TurningCircle35DegConverges) {
     // The -35 deg steady diameter against an independent Python RK4 (h = 0.5 s, rudder
     // step) of mariner.m, D/L = 2U/(r L) = 6.90637: the steady state does not depend on the
     // rudder's approach, so 5e-5 (the Python value's rounding and its own step error).
-    if (sign < 0) EXPECT_NEAR(b.diameter_L, 6.90637, 5e-5);
+    if (sign < 0) {
+      EXPECT_NEAR(b.diameter_L, 6.90637, 5e-5);
+    }
     // Regression values of this implementation, to the printed 4 decimals (+-1e-4 L covers
     // the rounding; the transient values also carry the sampling error above, hence 5e-3
     // for tactical diameter and advance).

@@ -440,6 +440,9 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
              << (std::isfinite(d.x[k]) ? " exceeds the blow-up limit " + std::to_string(ic.blowup_limit)
                                        : std::string(" is not finite"))
              << "; reduce dt_T or check the model. State: " << StateDump(s, d.x);
+          // Error path only: which component first reads or returns the non-finite value.
+          const std::string first = std::isfinite(d.x[k]) ? "" : DiagnoseNonFinite(d, Tn, d.x);
+          if (!first.empty()) os << ". First non-finite value: " << first;
           throw NumericalError(os.str());
         }
       }

@@ -114,6 +114,40 @@ struct Columns {
 };
 
 // ---------------------------------------------------------------------------------------
+// Checked entry points. Beside its virtual methods, each interface below has public
+// non-virtual Checked...() methods (in the Drake style): each checks the inputs of one call,
+// makes the call through the virtual method and checks its outputs, and throws
+// NumericalError naming the component, e.g.
+//   vessel 'A', actuator 'rudder_servo' (type rudder_servo): Derivatives: state 'delta_deg'
+//   = nan is not finite
+// Inputs that must be finite: T, the component's states, the kinematics it is given, the
+// signals and forces it reads, measurements. A command may be NaN (unset, ChannelSpec): a
+// NaN command is reported only if the component turns it into a non-finite output. Every
+// output must be finite: derivatives, the signals it declares it writes, forces, the
+// effective speed, measurements and the commands it writes.
+// The simulator's hot loop calls the virtual methods directly and pays nothing for this;
+// the conformance suite (tests/conformance) calls these, and so does the simulator when it
+// meets a non-finite state (CheckedEvaluation in scenario.hpp names the first component that
+// reads or returns a non-finite value). A command a component writes may stay NaN if it was
+// NaN before the call (left unset); writing a non-finite value is an error. Defined in
+// src/scenario.cpp, beside that evaluation.
+struct CheckContext {
+  std::string vessel;        // the vessel's name ("" for scenario-level components)
+  std::string role;          // "hull", "actuator", "force model", "interaction", "sensor",
+                             // "guidance law", "event", "monitor"
+  std::string id;            // the component's id (a hull: its hull file's name without .yaml)
+  std::string type;          // its registered type name
+  std::string other_vessel;  // an interaction's second vessel ("" otherwise)
+  // The vessel's channels by slot (Vessel::layout). With them the checks find and name the
+  // commands and signals a component declares; without them (null) those are not checked.
+  const std::vector<ChannelSpec>* commands = nullptr;
+  const std::vector<ChannelSpec>* signals = nullptr;
+  // "vessel 'A', actuator 'rudder_servo' (type rudder_servo)",
+  // "vessels 'A' and 'B', interaction 'interaction_slopes' (type interaction_slopes)"
+  std::string Describe() const;
+};
+
+// ---------------------------------------------------------------------------------------
 // Hull: equations of motion of one vessel. States 0..5 are always x_L, y_L, psi_rad,
 // u, v, r (in that order); a hull model may declare more after them.
 class Hull {
@@ -148,6 +182,11 @@ class Hull {
   double length_m() const { return length_ft_ * 0.3048; }             // L in metres
   double speed_m_s() const { return speed_kt_ * (1852.0 / 3600.0); }  // u1 in m/s
   double time_scale_s() const { return time_scale_s_; }               // L/u1 in seconds (LUC)
+
+  // Checked entry points (CheckContext above).
+  void CheckedDerivatives(const CheckContext& c, double T, const double* x, const VesselSignals& s,
+                          double* dxdT) const;
+  double CheckedEffectiveSpeed(const CheckContext& c, const double* x, const VesselSignals& s) const;
 
  protected:
   HullGeometry geometry_;
@@ -202,6 +241,11 @@ class Actuator {
     (void)io;
     (void)out;
   }
+
+  // Checked entry points (CheckContext above).
+  void CheckedOutputs(const CheckContext& c, const ActuatorIO& io, VesselSignals& s) const;
+  void CheckedDerivatives(const CheckContext& c, const ActuatorIO& io, const VesselSignals& s,
+                          double* dxdT) const;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -234,6 +278,10 @@ class ForceModel {
     (void)m;
     (void)out;
   }
+
+  // Checked entry point (CheckContext above).
+  void CheckedApply(const CheckContext& c, double T, const Kinematics& kin, const RunMemory* m,
+                    VesselSignals& s) const;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -251,6 +299,9 @@ class InteractionModel {
  public:
   virtual ~InteractionModel() = default;
   virtual PairForces Calc(double T, const VesselInfo& a, const VesselInfo& b) const = 0;
+
+  // Checked entry point (CheckContext above; c.vessel and c.other_vessel name a and b).
+  PairForces CheckedCalc(const CheckContext& c, double T, const VesselInfo& a, const VesselInfo& b) const;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -269,6 +320,9 @@ class Sensor {
   virtual ~Sensor() = default;
   virtual std::vector<std::string> Channels() const = 0;
   virtual void Measure(const WorldView& w, std::size_t own, double* out) const = 0;
+
+  // Checked entry point (CheckContext above).
+  void CheckedMeasure(const CheckContext& c, const WorldView& w, std::size_t own, double* out) const;
 };
 
 // GuidanceLaw: a digital controller sampled at its own period; commands are held
@@ -317,6 +371,11 @@ class GuidanceLaw {
     (void)v;
     return false;
   }
+
+  // Checked entry points (CheckContext above).
+  void CheckedUpdate(const CheckContext& c, const GuidanceContext& g, RunMemory* m, Commands& out) const;
+  void CheckedEvaluateContinuous(const CheckContext& c, const GuidanceContext& g, const RunMemory* m,
+                                 Commands& out) const;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -330,6 +389,9 @@ class Event {
   virtual void Connect(const ChannelMap& m) { (void)m; }
   virtual void Apply(double T, std::vector<Commands>& cmds) const = 0;
   virtual std::string Describe() const = 0;  // for summary.json
+
+  // Checked entry point (CheckContext above); `vessel` is the index of the event's vessel.
+  void CheckedApply(const CheckContext& c, double T, std::size_t vessel, std::vector<Commands>& cmds) const;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -345,6 +407,10 @@ class Monitor {
   virtual std::unique_ptr<RunMemory> AllocateMemory() const { return nullptr; }
   // Once per step, at T_k, after the outputs and the measurements.
   virtual void Check(const WorldView& w, RunMemory* m, std::vector<MonitorEvent>& events) const = 0;
+
+  // Checked entry point (CheckContext above).
+  void CheckedCheck(const CheckContext& c, const WorldView& w, RunMemory* m,
+                    std::vector<MonitorEvent>& events) const;
 };
 
 // Recorder: receives the recorded rows.

@@ -211,4 +211,28 @@ class ScenarioData {
   std::unique_ptr<Plan, PlanDeleter> plan_;
 };
 
+// The checked evaluation: every component of the run at (T, x) through its checked entry
+// point (model.hpp, "Checked entry points"), in the order of one step of Simulate(): actuator
+// outputs and force models with the held commands; sensors, monitors and guidance samples
+// (Update, into the held commands); then one stage: actuator outputs, continuous guidance
+// parts, events, actuator outputs again, force models, interactions (evaluated now, also
+// per-step ones); then the hull and actuator derivatives into dxdT (sized like x). Throws
+// NumericalError naming the first component that reads a non-finite input or returns a
+// non-finite value. It changes the run's held commands, measurements and interaction forces
+// as a step would. Slow (it builds names): for the conformance suite and for diagnosis.
+void CheckedEvaluation(ScenarioData& d, double T, const std::vector<double>& x, std::vector<double>& dxdT);
+// What Simulate() adds to its NumericalError on a non-finite state: the message of
+// CheckedEvaluation(d, T, x), or "" if it finds nothing.
+std::string DiagnoseNonFinite(ScenarioData& d, double T, const std::vector<double>& x);
+// The CheckContext (model.hpp) of each component of a loaded scenario, as CheckedEvaluation
+// names it: vessel, role, id (a hull: its file name without .yaml) and type.
+CheckContext HullContextOf(const Vessel& v);
+CheckContext ActuatorContextOf(const Vessel& v, const ActuatorSlot& a);
+CheckContext ForceContextOf(const Vessel& v, const ForceSlot& f);
+CheckContext SensorContextOf(const Vessel& v, const SensorSlot& sn);
+CheckContext InteractionContextOf(const Scenario& s, const InteractionSlot& in);
+CheckContext GuidanceContextOf(const Scenario& s, const GuidanceSlot& g);
+CheckContext EventContextOf(const Scenario& s, const EventSlot& e);
+CheckContext MonitorContextOf(const MonitorSlot& m);
+
 }  // namespace helmsman

@@ -1,0 +1,11 @@
+# Minimal configurations of the types this plugin registers, one entry per registered type
+# name: a scenario fragment (vessels, interactions, guidance, events, monitors, optionally
+# time) in which the type appears, with paths relative to this file. The conformance suite
+# (tests/conformance/README.md) builds each one and checks the type: finite derivatives at
+# rest and perturbed, no trace of const calls, identical results on two threads, NaN inputs
+# reported with the vessel, component and type.
+interaction_slopes:        # two Mariners 1 L apart along and 0.4 L across
+  vessels:
+    - {name: A, hull: ../../hulls/mariner/mariner.yaml, initial: {x_L: 1.0}, actuators: [{type: rudder_servo}, {type: constant_speed}]}
+    - {name: B, hull: ../../hulls/mariner/mariner.yaml, initial: {y_L: 0.4}, actuators: [{type: rudder_servo}, {type: constant_speed}]}
+  interactions: [{type: interaction_slopes, reference: A, other: B}]

@@ -1,0 +1,13 @@
+# Minimal configurations of the deliberately broken test plugin (conformance_bad.cpp);
+# undocumented_monitor has none on purpose.
+hidden_state_rudder:
+  vessels:
+    - name: A
+      hull: ../../../hulls/mariner/mariner.yaml
+      actuators: [{type: hidden_state_rudder}]
+nan_when_turning:
+  vessels:
+    - name: A
+      hull: ../../../hulls/mariner/mariner.yaml
+      actuators: [{type: rudder_servo}]
+      forces: [{type: nan_when_turning}]

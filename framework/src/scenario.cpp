@@ -12,6 +12,7 @@ namespace helmsman {
 // Loading
 
 struct ScenarioLoader {
+  ScenarioLoader(Scenario& scenario, const Registry& registry) : s(scenario), reg(registry) {}
   Scenario& s;
   const Registry& reg;
   // The YAML nodes of the components, for errors found when the channels are connected.
@@ -650,7 +651,7 @@ std::unique_ptr<Scenario> Scenario::Load(const std::string& path, PluginHost& ho
     if (!loaded) host.LoadLibrary(lp.lexically_normal().string());
     s->plugin_libraries_.push_back(lp.lexically_normal().string());
   }
-  ScenarioLoader{*s, host.registry()}.Load(root);
+  ScenarioLoader(*s, host.registry()).Load(root);
   return s;
 }
 
@@ -1034,6 +1035,431 @@ void ScenarioData::SetTunable(const std::string& path, double v) {
   if (!std::isfinite(v)) fail("value is not finite");
   if (!gs[idx].model->SetTunable(guidance_memory[idx].get(), name, v))
     fail("guidance law '" + gs[idx].id + "' (type " + gs[idx].type + ") has no tunable '" + name + "'");
+}
+
+}  // namespace helmsman
+
+// ---------------------------------------------------------------------------------------
+// Checked entry points of the model interfaces (model.hpp) and the checked evaluation of a
+// whole run (scenario.hpp). Slow on purpose (they build names); never in the hot loop.
+
+namespace helmsman {
+
+std::string CheckContext::Describe() const {
+  std::string out;
+  if (!vessel.empty())
+    out = other_vessel.empty() ? "vessel '" + vessel + "', "
+                               : "vessels '" + vessel + "' and '" + other_vessel + "', ";
+  return out + role + " '" + id + "' (type " + type + ")";
+}
+
+namespace {
+
+std::string Num(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+std::string Join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+// The slot of a declared channel in the vessel's layout; npos without a layout.
+std::size_t SlotOf(const std::vector<ChannelSpec>* layout, const std::string& name) {
+  if (!layout) return std::string::npos;
+  for (std::size_t i = 0; i < layout->size(); ++i)
+    if ((*layout)[i].name == name) return i;
+  return std::string::npos;
+}
+
+// One checked call: collects the non-finite inputs (Go() throws if there are any), then
+// checks the outputs one by one.
+class Call {
+ public:
+  Call(const CheckContext& c, const char* method) : c_(c), method_(method) {}
+  void In(const std::string& what, double v) {
+    if (!std::isfinite(v)) bad_.push_back(what + " = " + Num(v));
+  }
+  void InStates(const std::vector<StateSpec>& specs, const double* x) {
+    for (std::size_t i = 0; i < specs.size(); ++i) In("state '" + specs[i].name + "'", x[i]);
+  }
+  void InKinematics(const std::string& whose, const Kinematics& k) {
+    const double v[6] = {k.x, k.y, k.psi, k.u, k.v, k.r};
+    const char* n[6] = {"x", "y", "psi", "u", "v", "r"};
+    for (int i = 0; i < 6; ++i) In(whose + "kinematics " + n[i], v[i]);
+  }
+  void InForces(const VesselSignals& s, const char* which) {
+    const double v[4] = {s.X, s.Y, s.N, s.K};
+    const char* n[4] = {"X", "Y", "N", "K"};
+    for (int i = 0; i < 4; ++i) In(std::string(which) + n[i], v[i]);
+  }
+  void InSignals(const std::vector<ChannelSpec>& read, const VesselSignals& s) {
+    for (const auto& r : read) {
+      const std::size_t k = SlotOf(c_.signals, r.name);
+      if (k < s.v.size()) In("signal '" + r.name + "'", s.v[k]);
+    }
+  }
+  // Commands may be NaN (unset): they are named only if an output is not finite.
+  void InCommands(const std::vector<ChannelSpec>& read, const Commands& cmd) {
+    for (const auto& r : read) {
+      const std::size_t k = SlotOf(c_.commands, r.name);
+      if (k < cmd.v.size() && !std::isfinite(cmd.v[k]))
+        unset_.push_back("command '" + r.name + "' = " + Num(cmd.v[k]));
+    }
+  }
+  void Go() const {
+    if (bad_.empty()) return;
+    Fail("input " + Join(bad_) + (bad_.size() == 1 ? " is" : " are") + " not finite" +
+         (unset_.empty() ? "" : " (with " + Join(unset_) + ")"));
+  }
+  void Out(const std::string& what, double v) const {
+    if (std::isfinite(v)) return;
+    Fail("returned " + what + " = " + Num(v) +
+         (unset_.empty() ? " from finite inputs" : " from the input " + Join(unset_)));
+  }
+  void OutForces(const VesselSignals& s) const {
+    Out("force X", s.X);
+    Out("force Y", s.Y);
+    Out("moment N", s.N);
+    Out("moment K", s.K);
+  }
+  void OutSignals(const std::vector<ChannelSpec>& written, const VesselSignals& s) const {
+    for (const auto& w : written) {
+      const std::size_t k = SlotOf(c_.signals, w.name);
+      if (k < s.v.size()) Out("signal '" + w.name + "'", s.v[k]);
+    }
+  }
+  // The commands a component writes, before the call: one left NaN (unset) may stay so.
+  std::vector<double> Before(const std::vector<ChannelSpec>& written, const Commands& cmd) const {
+    std::vector<double> b;
+    for (const auto& w : written) {
+      const std::size_t k = SlotOf(c_.commands, w.name);
+      b.push_back(k < cmd.v.size() ? cmd.v[k] : 0.0);
+    }
+    return b;
+  }
+  void OutCommands(const std::vector<ChannelSpec>& written, const std::vector<double>& before,
+                   const Commands& cmd) const {
+    for (std::size_t i = 0; i < written.size(); ++i) {
+      const std::size_t k = SlotOf(c_.commands, written[i].name);
+      if (k >= cmd.v.size()) continue;
+      const bool unchanged_unset = std::isnan(before[i]) && std::isnan(cmd.v[k]);
+      if (!unchanged_unset) Out("command '" + written[i].name + "'", cmd.v[k]);
+    }
+  }
+  [[noreturn]] void Fail(const std::string& what) const {
+    throw NumericalError(c_.Describe() + ": " + method_ + ": " + what);
+  }
+
+ private:
+  const CheckContext& c_;
+  const char* method_;
+  std::vector<std::string> bad_, unset_;
+};
+
+void InWorld(Call& call, const WorldView& w) {
+  call.In("T", w.T);
+  for (std::size_t i = 0; i < w.vessels.size(); ++i)
+    call.InKinematics("vessel '" + (i < w.names.size() ? w.names[i] : std::to_string(i)) + "' ",
+                      w.vessels[i].kin);
+}
+
+}  // namespace
+
+void Hull::CheckedDerivatives(const CheckContext& c, double T, const double* x, const VesselSignals& s,
+                              double* dxdT) const {
+  Call call(c, "Derivatives");
+  const std::vector<StateSpec> specs = States();
+  call.In("T", T);
+  call.InStates(specs, x);
+  call.InForces(s, "external force ");
+  call.InSignals(SignalsRead(), s);
+  call.Go();
+  Derivatives(T, x, s, dxdT);
+  for (std::size_t i = 0; i < specs.size(); ++i) call.Out("d/dT of state '" + specs[i].name + "'", dxdT[i]);
+}
+
+double Hull::CheckedEffectiveSpeed(const CheckContext& c, const double* x, const VesselSignals& s) const {
+  Call call(c, "EffectiveSpeed");
+  call.InStates(States(), x);
+  call.InSignals(SignalsRead(), s);
+  call.Go();
+  const double u = EffectiveSpeed(x, s);
+  call.Out("effective speed", u);
+  return u;
+}
+
+void Actuator::CheckedOutputs(const CheckContext& c, const ActuatorIO& io, VesselSignals& s) const {
+  Call call(c, "Outputs");
+  call.In("T", io.T);
+  call.InStates(States(), io.x);
+  call.InCommands(CommandsRead(), io.cmd);
+  call.InSignals(SignalsRead(), s);
+  call.InForces(s, "the sum so far of force ");
+  call.Go();
+  Outputs(io, s);
+  call.OutSignals(SignalsWritten(), s);
+  call.OutForces(s);
+}
+
+void Actuator::CheckedDerivatives(const CheckContext& c, const ActuatorIO& io, const VesselSignals& s,
+                                  double* dxdT) const {
+  Call call(c, "Derivatives");
+  const std::vector<StateSpec> specs = States();
+  call.In("T", io.T);
+  call.InStates(specs, io.x);
+  call.InCommands(CommandsRead(), io.cmd);
+  call.InSignals(SignalsRead(), s);
+  call.InSignals(SignalsWritten(), s);
+  call.InKinematics("", io.kin);
+  call.Go();
+  Derivatives(io, s, dxdT);
+  for (std::size_t i = 0; i < specs.size(); ++i) call.Out("d/dT of state '" + specs[i].name + "'", dxdT[i]);
+}
+
+void ForceModel::CheckedApply(const CheckContext& c, double T, const Kinematics& kin, const RunMemory* m,
+                              VesselSignals& s) const {
+  Call call(c, "Apply");
+  call.In("T", T);
+  call.InKinematics("", kin);
+  call.InForces(s, "the sum so far of force ");
+  call.Go();
+  Apply(T, kin, m, s);
+  call.OutSignals(SignalsWritten(), s);
+  call.OutForces(s);
+}
+
+PairForces InteractionModel::CheckedCalc(const CheckContext& c, double T, const VesselInfo& a,
+                                         const VesselInfo& b) const {
+  Call call(c, "Calc");
+  call.In("T", T);
+  call.InKinematics("vessel '" + c.vessel + "' ", a.kin);
+  call.InKinematics("vessel '" + c.other_vessel + "' ", b.kin);
+  call.Go();
+  const PairForces f = Calc(T, a, b);
+  const double v[6] = {f.Xa, f.Ya, f.Na, f.Xb, f.Yb, f.Nb};
+  const std::string n[6] = {"X", "Y", "N", "X", "Y", "N"};
+  for (int i = 0; i < 6; ++i)
+    call.Out(n[i] + " on vessel '" + (i < 3 ? c.vessel : c.other_vessel) + "'", v[i]);
+  return f;
+}
+
+void Sensor::CheckedMeasure(const CheckContext& c, const WorldView& w, std::size_t own, double* out) const {
+  Call call(c, "Measure");
+  InWorld(call, w);
+  call.Go();
+  Measure(w, own, out);
+  const std::vector<std::string> ch = Channels();
+  for (std::size_t i = 0; i < ch.size(); ++i) call.Out("channel '" + ch[i] + "'", out[i]);
+}
+
+void GuidanceLaw::CheckedUpdate(const CheckContext& c, const GuidanceContext& g, RunMemory* m,
+                                Commands& out) const {
+  Call call(c, "Update");
+  InWorld(call, g.world);
+  for (std::size_t i = 0; i < g.measurements.size(); ++i)
+    call.In("measurement '" + (i < g.channels.size() ? g.channels[i] : std::to_string(i)) + "'",
+            g.measurements[i]);
+  call.Go();
+  const std::vector<ChannelSpec> written = CommandsWritten();
+  const std::vector<double> before = call.Before(written, out);
+  Update(g, m, out);
+  call.OutCommands(written, before, out);
+}
+
+void GuidanceLaw::CheckedEvaluateContinuous(const CheckContext& c, const GuidanceContext& g,
+                                            const RunMemory* m, Commands& out) const {
+  Call call(c, "EvaluateContinuous");
+  InWorld(call, g.world);
+  for (std::size_t i = 0; i < g.measurements.size(); ++i)
+    call.In("measurement '" + (i < g.channels.size() ? g.channels[i] : std::to_string(i)) + "'",
+            g.measurements[i]);
+  call.Go();
+  const std::vector<ChannelSpec> written = CommandsWritten();
+  const std::vector<double> before = call.Before(written, out);
+  EvaluateContinuous(g, m, out);
+  call.OutCommands(written, before, out);
+}
+
+void Event::CheckedApply(const CheckContext& c, double T, std::size_t vessel,
+                         std::vector<Commands>& cmds) const {
+  Call call(c, "Apply");
+  call.In("T", T);
+  call.Go();
+  const std::vector<ChannelSpec> written = CommandsWritten();
+  const std::vector<double> before = call.Before(written, cmds.at(vessel));
+  Apply(T, cmds);
+  call.OutCommands(written, before, cmds[vessel]);
+}
+
+void Monitor::CheckedCheck(const CheckContext& c, const WorldView& w, RunMemory* m,
+                           std::vector<MonitorEvent>& events) const {
+  Call call(c, "Check");
+  InWorld(call, w);
+  call.Go();
+  Check(w, m, events);
+}
+
+// ---------------------------------------------------------------------------------------
+// The checked evaluation of a whole run.
+
+namespace {
+CheckContext Context(const Vessel& v, const std::string& role, const std::string& id,
+                     const std::string& type) {
+  return CheckContext{v.name, role, id, type, "", &v.layout.commands, &v.layout.signals};
+}
+}  // namespace
+
+CheckContext HullContextOf(const Vessel& v) {
+  return Context(v, "hull", boost::filesystem::path(v.hull_file).stem().string(), v.hull_type);
+}
+CheckContext ActuatorContextOf(const Vessel& v, const ActuatorSlot& a) {
+  return Context(v, "actuator", a.id, a.type);
+}
+CheckContext ForceContextOf(const Vessel& v, const ForceSlot& f) {
+  return Context(v, "force model", f.id, f.type);
+}
+CheckContext SensorContextOf(const Vessel& v, const SensorSlot& sn) {
+  return Context(v, "sensor", sn.id, sn.type);
+}
+CheckContext InteractionContextOf(const Scenario& s, const InteractionSlot& in) {
+  return CheckContext{s.vessels()[in.a].name, "interaction", in.id,  in.type,
+                      s.vessels()[in.b].name, nullptr,       nullptr};
+}
+CheckContext GuidanceContextOf(const Scenario& s, const GuidanceSlot& g) {
+  return Context(s.vessels()[g.vessel], "guidance law", g.id, g.type);
+}
+CheckContext EventContextOf(const Scenario& s, const EventSlot& e) {
+  return Context(s.vessels()[e.vessel], "event", e.type, e.type);
+}
+CheckContext MonitorContextOf(const MonitorSlot& m) {
+  return CheckContext{"", "monitor", m.id, m.type, "", nullptr, nullptr};
+}
+
+void CheckedEvaluation(ScenarioData& d, double T, const std::vector<double>& x, std::vector<double>& dxdT) {
+  const Scenario& s = d.scenario();
+  const auto& vs = s.vessels();
+  if (x.size() != s.state_size() || dxdT.size() != s.state_size())
+    throw InternalError("CheckedEvaluation: state of size " + std::to_string(x.size()) + " for " +
+                        std::to_string(s.state_size()));
+  // Actuator outputs, then the hull's effective speed, for every vessel.
+  auto actuators = [&]() {
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      const Vessel& v = vs[i];
+      VesselSignals& sig = d.signals[i];
+      sig.X = sig.Y = sig.N = sig.K = 0;
+      sig.v = v.signal_defaults.v;
+      const double* hx = x.data() + v.hull_states.offset;
+      d.kin[i] = Kinematics{hx[0], hx[1], hx[2], hx[3], hx[4], hx[5]};
+      for (std::size_t a = 0; a < v.actuators.size(); ++a) {
+        const ActuatorIO io{T, x.data() + v.actuators[a].states.offset, d.actuator_memory[i][a].get(),
+                            d.cmd[i], d.kin[i]};
+        v.actuators[a].model->CheckedOutputs(ActuatorContextOf(v, v.actuators[a]), io, sig);
+      }
+      d.kin[i].u = v.hull->CheckedEffectiveSpeed(HullContextOf(v), hx, sig);
+    }
+  };
+  // Force models (they see the motion without their own speed offsets), effective speed.
+  auto forces = [&]() {
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      const Vessel& v = vs[i];
+      if (v.forces.empty()) continue;
+      d.kin_before_forces[i] = d.kin[i];
+      for (std::size_t f = 0; f < v.forces.size(); ++f)
+        v.forces[f].model->CheckedApply(ForceContextOf(v, v.forces[f]), T, d.kin_before_forces[i],
+                                        d.force_memory[i][f].get(), d.signals[i]);
+      d.kin[i].u =
+          v.hull->CheckedEffectiveSpeed(HullContextOf(v), x.data() + v.hull_states.offset, d.signals[i]);
+    }
+  };
+  auto measure = [&]() -> const WorldView& {
+    const WorldView& w = d.RefreshWorld(T);
+    for (std::size_t i = 0; i < vs.size(); ++i)
+      for (const auto& sn : vs[i].sensors)
+        sn.model->CheckedMeasure(SensorContextOf(vs[i], sn), w, i,
+                                 d.measurements[i].data() + sn.channel_offset);
+    return w;
+  };
+  // 1. Outputs with the held commands, then what a step's start reads: sensors, monitors,
+  //    guidance samples (into the held commands).
+  for (std::size_t i = 0; i < vs.size(); ++i) d.cmd[i] = d.held[i];
+  actuators();
+  forces();
+  {
+    const WorldView& w = measure();
+    std::vector<MonitorEvent> ignored;
+    const auto& ms = s.monitors();
+    for (std::size_t m = 0; m < ms.size(); ++m)
+      ms[m].model->CheckedCheck(MonitorContextOf(ms[m]), w, d.monitor_memory[m].get(), ignored);
+    const auto& gs = s.guidance();
+    for (std::size_t g = 0; g < gs.size(); ++g) {
+      const std::size_t vi = gs[g].vessel;
+      GuidanceContext c{T, w, vi, d.measurements[vi], vs[vi].channels};
+      gs[g].model->CheckedUpdate(GuidanceContextOf(s, gs[g]), c, d.guidance_memory[g].get(), d.held[vi]);
+    }
+  }
+  // 2. The evaluation of one stage: outputs, continuous guidance, events, outputs again,
+  //    force models and interactions.
+  for (std::size_t i = 0; i < vs.size(); ++i) d.cmd[i] = d.held[i];
+  actuators();
+  {
+    const WorldView& w = measure();
+    const auto& gs = s.guidance();
+    for (std::size_t g = 0; g < gs.size(); ++g) {
+      if (!gs[g].model->HasContinuousPart()) continue;
+      const std::size_t vi = gs[g].vessel;
+      GuidanceContext c{T, w, vi, d.measurements[vi], vs[vi].channels};
+      gs[g].model->CheckedEvaluateContinuous(GuidanceContextOf(s, gs[g]), c, d.guidance_memory[g].get(),
+                                             d.cmd[vi]);
+    }
+  }
+  for (const auto& e : s.events()) e.model->CheckedApply(EventContextOf(s, e), T, e.vessel, d.cmd);
+  actuators();
+  forces();
+  const auto& ins = s.interactions();
+  for (std::size_t j = 0; j < ins.size(); ++j) {
+    const auto& in = ins[j];
+    const PairForces f =
+        in.model->CheckedCalc(InteractionContextOf(s, in), T, VesselInfo{vs[in.a].hull.get(), d.kin[in.a]},
+                              VesselInfo{vs[in.b].hull.get(), d.kin[in.b]});
+    d.held_interaction[j] = f;
+    d.signals[in.a].X += f.Xa;
+    d.signals[in.a].Y += f.Ya;
+    d.signals[in.a].N += f.Na;
+    d.signals[in.b].X += f.Xb;
+    d.signals[in.b].Y += f.Yb;
+    d.signals[in.b].N += f.Nb;
+  }
+  // 3. The hull and actuator derivatives (a hull with its own L and T scaled as in the run).
+  for (std::size_t i = 0; i < vs.size(); ++i) {
+    const Vessel& v = vs[i];
+    double* hd = dxdT.data() + v.hull_states.offset;
+    v.hull->CheckedDerivatives(HullContextOf(v), T, x.data() + v.hull_states.offset, d.signals[i], hd);
+    for (std::size_t k = 0; k < v.hull_states.specs.size(); ++k)
+      hd[k] *= k < 2 ? v.time_ratio * v.length_ratio : v.time_ratio;
+    for (std::size_t a = 0; a < v.actuators.size(); ++a) {
+      const ActuatorIO io{T, x.data() + v.actuators[a].states.offset, d.actuator_memory[i][a].get(), d.cmd[i],
+                          d.kin[i]};
+      v.actuators[a].model->CheckedDerivatives(ActuatorContextOf(v, v.actuators[a]), io, d.signals[i],
+                                               dxdT.data() + v.actuators[a].states.offset);
+    }
+  }
+}
+
+std::string DiagnoseNonFinite(ScenarioData& d, double T, const std::vector<double>& x) {
+  try {
+    std::vector<double> dxdT(x.size(), 0.0);
+    CheckedEvaluation(d, T, x, dxdT);
+  } catch (const NumericalError& e) {
+    return e.what();
+  } catch (const std::exception& e) {  // a component that throws on a non-finite input
+    return std::string("the checked evaluation stopped: ") + e.what();
+  }
+  return "";
 }
 
 }  // namespace helmsman

@@ -1,8 +1,13 @@
 // HDF5 output (Debian's libhdf5, C API): Hdf5File and Hdf5Recorder (helmsman/output.hpp).
 #include <hdf5.h>
 
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <exception>
 #include <mutex>
+#include <thread>
+#include <utility>
 
 #include "helmsman/errors.hpp"
 #include "helmsman/output.hpp"
@@ -182,11 +187,55 @@ void Hdf5File::Commit() {
   }
 }
 
+// The appending thread of Hdf5Recorder: full blocks arrive in order through `full` with their
+// row counts and are appended column by column; emptied blocks go back through `empty`.
+struct Hdf5Recorder::Writer {
+  static constexpr std::size_t kMaxQueued = 2;
+  Hdf5File* file = nullptr;
+  std::vector<int> series;
+  std::size_t width = 0;
+  std::mutex mu;
+  std::condition_variable cv;
+  std::deque<std::pair<std::vector<double>, std::size_t>> full;
+  std::deque<std::vector<double>> empty;
+  bool stop = false, discard = false;
+  std::exception_ptr error;  // under mu
+  std::thread thread;
+
+  void Run() {
+    for (;;) {
+      std::pair<std::vector<double>, std::size_t> b;
+      {
+        std::unique_lock<std::mutex> lock(mu);
+        cv.wait(lock, [&] { return !full.empty() || stop; });
+        if (full.empty() || discard || error) break;  // stop: everything queued is written
+        b = std::move(full.front());
+        full.pop_front();
+      }
+      cv.notify_all();
+      try {
+        for (std::size_t c = 0; c < width; ++c)
+          file->Append(series[c], b.first.data() + c * kChunk, b.second);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        error = std::current_exception();
+      }
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        empty.push_back(std::move(b.first));
+      }
+      cv.notify_all();
+    }
+  }
+};
+
 Hdf5Recorder::Hdf5Recorder(std::string path, std::map<std::string, std::string> attributes,
                            std::map<std::string, std::string> units)
     : path_(std::move(path)), attributes_(std::move(attributes)), units_(std::move(units)) {}
 
-Hdf5Recorder::~Hdf5Recorder() = default;  // an unfinished file_ removes its temporary file
+Hdf5Recorder::~Hdf5Recorder() {
+  if (writer_) Stop(true);  // an unfinished file_ removes its temporary file
+}
 
 void Hdf5Recorder::Begin(const std::vector<std::string>& columns) {
   for (const auto& c : columns)
@@ -196,34 +245,82 @@ void Hdf5Recorder::Begin(const std::vector<std::string>& columns) {
   file_ = std::make_unique<Hdf5File>(path_);
   file_->Attribute("/", "columns", columns);
   for (const auto& [k, v] : attributes_) file_->Attribute("/", k, v);
-  series_.clear();
-  for (const auto& c : columns) series_.push_back(file_->Series(c, ColumnUnit(c, units_)));
-  width_ = columns.size();
+  auto w = std::make_unique<Writer>();
+  w->file = file_.get();
+  for (const auto& c : columns) w->series.push_back(file_->Series(c, ColumnUnit(c, units_)));
+  width_ = w->width = columns.size();
   block_.assign(width_ * kChunk, 0.0);
   rows_ = 0;
+  Writer* wp = w.get();
+  w->thread = std::thread([wp] { wp->Run(); });
+  writer_ = std::move(w);
 }
 
 void Hdf5Recorder::Row(const std::vector<double>& values) {
-  if (!file_) throw InternalError(path_ + ": Hdf5Recorder::Row() before Begin()");
+  if (!writer_) throw InternalError(path_ + ": Hdf5Recorder::Row() before Begin()");
   if (values.size() != width_)
     throw InternalError(path_ + ": a row of " + std::to_string(values.size()) + " values for " +
                         std::to_string(width_) + " columns");
   for (std::size_t c = 0; c < width_; ++c) block_[c * kChunk + rows_] = values[c];
-  if (++rows_ == kChunk) Flush();
+  if (++rows_ == kChunk) Hand(false);
 }
 
-void Hdf5Recorder::Flush() {
-  for (std::size_t c = 0; c < width_; ++c) file_->Append(series_[c], block_.data() + c * kChunk, rows_);
+// Queues the block (waiting while the writer is kMaxQueued blocks behind) and takes an
+// emptied one; rethrows the writer's error.
+void Hdf5Recorder::Hand(bool last) {
+  Writer& w = *writer_;
+  std::vector<double> next;
+  {
+    std::unique_lock<std::mutex> lock(w.mu);
+    w.cv.wait(lock, [&] { return w.full.size() < Writer::kMaxQueued || w.error; });
+    if (w.error) std::rethrow_exception(w.error);
+    if (rows_) w.full.emplace_back(std::move(block_), rows_);
+    if (!w.empty.empty()) {
+      next = std::move(w.empty.front());
+      w.empty.pop_front();
+    }
+  }
+  w.cv.notify_all();
   rows_ = 0;
+  if (last) return;
+  block_ = std::move(next);
+  block_.resize(width_ * kChunk);
+}
+
+void Hdf5Recorder::Stop(bool discard) {
+  Writer& w = *writer_;
+  {
+    std::lock_guard<std::mutex> lock(w.mu);
+    w.stop = true;
+    w.discard = discard;
+  }
+  w.cv.notify_all();
+  if (w.thread.joinable()) w.thread.join();
 }
 
 void Hdf5Recorder::End() {
-  if (!file_) throw InternalError(path_ + ": Hdf5Recorder::End() before Begin()");
-  Flush();
+  if (!writer_) throw InternalError(path_ + ": Hdf5Recorder::End() before Begin()");
+  try {
+    Hand(true);
+  } catch (...) {
+    Abort();
+    throw;
+  }
+  Stop(false);
+  const std::exception_ptr error = writer_->error;
+  writer_.reset();
+  if (error) {
+    file_.reset();
+    std::rethrow_exception(error);
+  }
   file_->Commit();
   file_.reset();
 }
 
-void Hdf5Recorder::Abort() { file_.reset(); }
+void Hdf5Recorder::Abort() {
+  if (writer_) Stop(true);
+  writer_.reset();
+  file_.reset();
+}
 
 }  // namespace helmsman

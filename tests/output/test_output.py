@@ -128,6 +128,16 @@ for args, code, expect in bad:
           p.returncode == code and expect in p.stderr, (p.returncode, p.stderr[:300]))
     check("bad run %s: no output" % " ".join(args), not os.path.exists(out))
 
+# A run that fails after 45,101 steps (five blocks of 8192 rows already appended by the HDF5
+# writer thread) leaves no file and no directory.
+out = os.path.join(TMP, "blow_up")
+p = helmsman("run", SCENARIO, "--out", out, "--format", "hdf5", "--set", "time.record_every=1", "--set", "time.dt_T=0.001",
+             "--set", "time.t_end_T=1000", "--set", "time.blowup_limit=50", ok_codes=(0, 1))
+check("hdf5 run failing at step 45101: exit 1, numerical error", p.returncode == 1 and "step 45101" in p.stderr,
+      p.stderr[:300])
+check("hdf5 run failing at step 45101: no output directory, no temporary file",
+      not os.path.exists(out) and not [n for n in os.listdir(TMP) if ".tmp." in n])
+
 # 4. tools/plot draws from a timeseries.h5 (a directory, or the file itself).
 for target in (h5_dir, os.path.join(h5_dir, "timeseries.h5")):
     for png in ("geographic.png", "yaw.png", "rudder.png"):

@@ -167,8 +167,10 @@ class Hdf5File {
 // HDF5 recorder (helmsman run --format hdf5): one float64 dataset per column at the root,
 // named exactly like the CSV column, with a "units" attribute where ColumnUnit() knows one;
 // the root attributes "columns" (the names in the CSV's order), "helmsman_version" and
-// `attributes` (e.g. scenario, scenario_file, scenario_yaml, overrides). Rows are gathered
-// in blocks of kChunk and appended per column; End() renames the file into place.
+// `attributes` (e.g. scenario, scenario_file, scenario_yaml, overrides). Row() only copies
+// the values into a block of kChunk rows; a second thread compresses and appends the full
+// blocks, column by column, so the run spends little of its own time on the file. A write
+// error is reported by the next Row() or by End(), which renames the file into place.
 class Hdf5Recorder : public Recorder {
  public:
   static constexpr std::size_t kChunk = 8192;  // rows per chunk and per append
@@ -181,11 +183,13 @@ class Hdf5Recorder : public Recorder {
   void Abort() override;
 
  private:
-  void Flush();
+  struct Writer;  // the appending thread (hdf5_output.cpp)
+  void Hand(bool last);
+  void Stop(bool discard);
   std::string path_;
   std::map<std::string, std::string> attributes_, units_;
   std::unique_ptr<Hdf5File> file_;
-  std::vector<int> series_;
+  std::unique_ptr<Writer> writer_;
   std::vector<double> block_;  // column-major: column c's rows at c * kChunk
   std::size_t rows_ = 0, width_ = 0;
 };

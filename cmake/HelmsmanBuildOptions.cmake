@@ -6,11 +6,17 @@
 #   HELMSMAN_WERROR    (OFF)  with HELMSMAN_WARNINGS: -Werror as well (CI)
 #   HELMSMAN_SANITIZE  ("")   e.g. "address,undefined": -fsanitize=... -fno-omit-frame-pointer
 #                             on compile and link of every target, plugins and tests included
+#   HELMSMAN_FUZZ      (OFF)  clang only, with HELMSMAN_SANITIZE: every target is also compiled
+#                             with -fsanitize=fuzzer-no-link (coverage for libFuzzer) and the
+#                             harnesses of tests/fuzz are linked with -fsanitize=fuzzer. The
+#                             normal tests build and run in the same tree (one build for CI's
+#                             sanitizer suite and its fuzz smoke run; tests/fuzz/README.md).
 #   CMAKE_EXPORT_COMPILE_COMMANDS is ON (compile_commands.json in the build directory).
 
 option(HELMSMAN_WARNINGS "Compile the Helmsman tree with -Wall -Wextra -Wpedantic and extras" ON)
 option(HELMSMAN_WERROR "Treat warnings as errors (needs HELMSMAN_WARNINGS)" OFF)
 set(HELMSMAN_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+option(HELMSMAN_FUZZ "Instrument the tree for libFuzzer and build the tests/fuzz harnesses (clang)" OFF)
 # ON unless the user set it (the cache entry CMake creates itself is empty).
 if("${CMAKE_EXPORT_COMPILE_COMMANDS}" STREQUAL "")
   set(CMAKE_EXPORT_COMPILE_COMMANDS ON CACHE BOOL "Write compile_commands.json" FORCE)
@@ -42,6 +48,21 @@ if(HELMSMAN_SANITIZE)
     add_compile_options(-fno-sanitize-recover=undefined)
   endif()
   message(STATUS "Helmsman: sanitizers ${HELMSMAN_SANITIZE}")
+endif()
+
+# libFuzzer: coverage instrumentation on every target. The coverage callbacks of the normal
+# executables and of the plugins resolve to the sanitizer runtime's no-op definitions, so a
+# sanitizer is required; only the harnesses link libFuzzer itself (tests/fuzz/CMakeLists.txt).
+if(HELMSMAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HELMSMAN_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+  endif()
+  if(NOT HELMSMAN_SANITIZE)
+    message(FATAL_ERROR "HELMSMAN_FUZZ needs a sanitizer: add -DHELMSMAN_SANITIZE=address,undefined")
+  endif()
+  # Line tables (cheap) so that a finding's stack names files and lines.
+  add_compile_options(-fsanitize=fuzzer-no-link -gline-tables-only)
+  message(STATUS "Helmsman: libFuzzer instrumentation (fuzz harnesses in tests/fuzz)")
 endif()
 
 # helmsman_apply_warnings(DIR): links helmsman_warnings (PRIVATE) into every compiled target

@@ -115,5 +115,6 @@ add_test(NAME golden_regression
 set_tests_properties(golden_regression PROPERTIES LABELS "golden;validation" TIMEOUT 1200 RUN_SERIAL TRUE)
 add_subdirectory(open_core)  # the open core: channels, MMG and 4-DOF plugins in scenarios: tests/open_core
 add_subdirectory(sweep)  # helmsman sweep: threads, MPI, resume, bad files: tests/sweep
+add_subdirectory(fuzz)  # libFuzzer harnesses of the loaders (HELMSMAN_FUZZ) and their regression inputs: tests/fuzz
 add_subdirectory(conformance)  # every registered plugin type: minimal configuration, finite, no trace, threads, NaN named: tests/conformance
 add_subdirectory(output)  # HDF5 output, column selection, decimation; sweep results.h5 and series: tests/output

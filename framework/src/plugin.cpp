@@ -33,11 +33,12 @@ bool Within(std::uint64_t offset, std::uint64_t length, std::uint64_t size) {
   return offset <= size && length <= size - offset;
 }
 
-// "" if `path` is a regular file holding a complete ELF shared object of this process's
-// word size and byte order, else what is wrong. dlopen maps the file's segments: a file cut
-// short (a truncated copy) would be mapped past its end and the first touch of a missing
-// page kills the process with SIGBUS; a FIFO would block the open. Neither gets that far.
-std::string ElfProblem(const std::string& path) {
+}  // namespace
+
+// dlopen maps the file's segments: a file cut short (a truncated copy) would be mapped past
+// its end and the first touch of a missing page kills the process with SIGBUS; a FIFO would
+// block the open. Neither gets that far.
+std::string LibraryFileProblem(const std::string& path) {
   const std::string too_long = PathLengthProblem(path);
   if (!too_long.empty()) return too_long;
   struct stat st {};
@@ -103,8 +104,6 @@ std::string ElfProblem(const std::string& path) {
   return "";
 }
 
-}  // namespace
-
 // ---------------------------------------------------------------------------------------
 // Registry
 
@@ -164,7 +163,7 @@ PluginHost::PluginHost() : impl_(new Impl) { RegisterBuiltins(registry_); }
 PluginHost::~PluginHost() = default;
 
 void PluginHost::LoadLibrary(const std::string& path) {
-  const std::string bad = ElfProblem(path);
+  const std::string bad = LibraryFileProblem(path);
   if (!bad.empty())
     throw PluginError(path + ": cannot load library: " + bad +
                       "; check that it was built for this Helmsman (rebuild or reinstall it)");

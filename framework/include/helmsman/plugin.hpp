@@ -207,6 +207,11 @@ class PluginHost {
 std::string FindPluginData(const ConfigNode& params, const std::string& key, const std::string& file_name,
                            const std::string& source_data_dir, const std::string& plugin_name);
 
+// "" if `path` is a regular file holding a complete ELF shared object of this process's word
+// size and byte order (header, program and section headers and segments within the file),
+// else what is wrong: the check PluginHost::LoadLibrary makes before the file is mapped.
+std::string LibraryFileProblem(const std::string& path);
+
 // Registers the framework's built-in types (events) the same way plugins do.
 void RegisterBuiltins(Registry& r);
 

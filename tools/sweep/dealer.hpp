@@ -9,11 +9,13 @@
 // HELMSMAN_WITH_MPI and the MPI libraries).
 #pragma once
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "helmsman/errors.hpp"
@@ -42,7 +44,8 @@ class Dealer {
 #ifdef HELMSMAN_WITH_MPI
     (void)verb;
     if (!mpi_) return;
-    env_ = std::make_unique<boost::mpi::environment>();
+    // serialized: the progress thread below and the workers call MPI one at a time (mu_)
+    env_ = std::make_unique<boost::mpi::environment>(boost::mpi::threading::serialized);
     rank_ = world_.rank();
     size_ = world_.size();
     MPI_Win_allocate(rank_ == 0 ? sizeof(long) : 0, sizeof(long), MPI_INFO_NULL, MPI_COMM_WORLD, &counter_,
@@ -53,6 +56,21 @@ class Dealer {
       MPI_Win_unlock(0, win_);
     }
     world_.barrier();
+    // Where the counter's window needs the target's help (osc pt2pt or rdma over TCP, between
+    // nodes; not osc sm on one node, nor hardware atomics), a fetch-and-add on rank 0 waits
+    // until rank 0 enters MPI: while it runs a case, every other rank would wait for it. So
+    // rank 0 enters MPI every millisecond (MPI_Iprobe drives the progress engine).
+    if (rank_ == 0 && size_ > 1)
+      progress_ = std::thread([this] {
+        while (!stop_.load()) {
+          {
+            std::lock_guard<std::mutex> lock(mu_);
+            int flag = 0;
+            MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
+          }
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+      });
 #else
     if (mpi_)
       throw Error("helmsman " + verb +
@@ -62,6 +80,8 @@ class Dealer {
   }
   ~Dealer() {
 #ifdef HELMSMAN_WITH_MPI
+    stop_ = true;
+    if (progress_.joinable()) progress_.join();
     if (win_ != MPI_WIN_NULL) MPI_Win_free(&win_);
 #endif
   }
@@ -91,7 +111,7 @@ class Dealer {
     if (mpi_) {
       const long one = 1;
       long got = 0;
-      std::lock_guard<std::mutex> lock(mu_);  // one MPI call at a time (MPI_THREAD_SINGLE)
+      std::lock_guard<std::mutex> lock(mu_);  // one thread in MPI at a time (serialized)
       MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, win_);
       MPI_Fetch_and_op(&one, &got, MPI_LONG, 0, 0, MPI_SUM, win_);
       MPI_Win_unlock(0, win_);
@@ -104,7 +124,10 @@ class Dealer {
   // Every rank waits for the others (nothing without MPI).
   void Barrier() {
 #ifdef HELMSMAN_WITH_MPI
-    if (mpi_) world_.barrier();
+    if (mpi_) {
+      std::lock_guard<std::mutex> lock(mu_);
+      world_.barrier();
+    }
 #endif
   }
 
@@ -113,6 +136,7 @@ class Dealer {
   std::vector<std::string> GatherOnRoot(const std::string& mine) {
 #ifdef HELMSMAN_WITH_MPI
     if (mpi_) {
+      std::lock_guard<std::mutex> lock(mu_);
       int n = static_cast<int>(mine.size());
       std::vector<int> lens(static_cast<std::size_t>(size_)), offs(static_cast<std::size_t>(size_));
       MPI_Gather(&n, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -148,6 +172,8 @@ class Dealer {
   MPI_Win win_ = MPI_WIN_NULL;
   long* counter_ = nullptr;
   std::mutex mu_;
+  std::thread progress_;  // rank 0: enters MPI every millisecond
+  std::atomic<bool> stop_{false};
 #endif
 };
 

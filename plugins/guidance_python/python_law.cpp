@@ -1,4 +1,7 @@
-// GuidanceLaw `python`: a guidance law written in Python (README.md beside this file).
+// GuidanceLaw `python`: a guidance law written in Python (README.md beside this file). This is
+// the library that embeds the interpreter, libhelmsman_guidance_python_impl.so: the plugin
+// (plugin.cpp) loads it, and with it libpython, on the first `type: python` law, so that a
+// process without one does not pay for loading Python.
 //
 //   guidance:
 //     - {type: python, vessel: ship, period_T: 0.04, module: heading_law, class: HeadingPID,
@@ -12,7 +15,7 @@
 // measurements, the world view, the commands) and writes the returned {command: value}.
 //
 // The interpreter: inside a Python process (the helmsman package) the running interpreter
-// is used; otherwise (the CLI) the plugin starts one (without signal handlers, so Ctrl-C
+// is used; otherwise (the CLI) this library starts one (without signal handlers, so Ctrl-C
 // stays the CLI's) and releases its GIL at once. Every call into Python takes the GIL
 // (PyGILState_Ensure), from whatever thread the run is on: runs release the GIL in the
 // helmsman package, and the optimiser and sweep threads are not Python threads.
@@ -442,13 +445,12 @@ std::unique_ptr<GuidanceLaw> Make(const ConfigNode& c, const BuildContext& ctx) 
   return law;
 }
 
-void Register(Registry& r) {
-  r.Add<GuidanceLaw>(
-      "python", &Make,
-      "a guidance law written in Python: module, class, commands, params (embedded interpreter)");
-}
-
 }  // namespace
 }  // namespace helmsman::guidance_python
 
-HELMSMAN_PLUGIN("guidance_python", "1.0.0", helmsman::guidance_python::Register)
+// The entry point the plugin (plugin.cpp) looks up after loading this library: the factory of
+// `type: python`, as a raw pointer (owned by the caller).
+extern "C" __attribute__((visibility("default"))) helmsman::GuidanceLaw* helmsman_guidance_python_make(
+    const helmsman::ConfigNode* c, const helmsman::BuildContext* ctx) {
+  return helmsman::guidance_python::Make(*c, *ctx).release();
+}

@@ -371,3 +371,18 @@ def test_path_key_and_info(tmp_path):
     # the law turns the ship to port (positive rudder turns to port; -5 deg turns to starboard)
     assert res["ship.psi_deg"][-1] > 5
     np.testing.assert_allclose(res["python.psi_deg"][1:], res["ship.psi_deg"][:-1], atol=2.0)
+
+
+def test_cli_loads_python_only_for_python_laws(tmp_path):
+    """The plugin registers `python` without loading libpython; the first Python law loads the
+    library that embeds it (plugins/guidance_python/README.md, "Two libraries")."""
+    env = dict(os.environ, LD_DEBUG="files")  # the dynamic loader lists every library it maps
+    r = subprocess.run([cli(), "-q", "run", str(CPP), "--out", str(tmp_path / "cpp")],
+                       env=env, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "libhelmsman_plugin_guidance_python.so" in r.stderr
+    assert "libpython3" not in r.stderr and "libhelmsman_guidance_python_impl.so" not in r.stderr
+    r = subprocess.run([cli(), "-q", "run", str(PY), "--out", str(tmp_path / "py")],
+                       env=env, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "libhelmsman_guidance_python_impl.so" in r.stderr and "libpython3" in r.stderr

@@ -246,7 +246,6 @@ std::string Build(const TypeRef& t, const std::string& source_dir, PluginHost& h
                   const std::string& work_dir, Subject& out) {
   out.ref = t;
   out.file = ConformanceFileOf(t, source_dir);
-  const std::string plugin = fs::path(t.library).filename().string();
   if (out.file.empty())
     return t.Describe() +
            " has no minimal configuration: add plugins/<plugin>/conformance.yaml with an entry '" +
@@ -280,7 +279,8 @@ std::string Build(const TypeRef& t, const std::string& source_dir, PluginHost& h
     // A scenario: the entry, with a name, a default run length and its paths made absolute
     // (they are written relative to the conformance.yaml; the scenario is written elsewhere).
     YAML::Node doc = YAML::Clone(entry.yaml());
-    if (!doc.IsMap()) entry.Fail("a minimal configuration is a scenario fragment (a map)", "vessels:, guidance:, ...");
+    if (!doc.IsMap())
+      entry.Fail("a minimal configuration is a scenario fragment (a map)", "vessels:, guidance:, ...");
     doc["scenario"] = "conformance";
     if (!doc["time"]) doc["time"] = YAML::Load(kDefaultTime);
     AbsolutePaths(doc, fs::path(out.file).parent_path());

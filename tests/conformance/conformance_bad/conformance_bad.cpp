@@ -14,6 +14,8 @@ namespace {
 
 using namespace helmsman;
 
+constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+
 class HiddenStateRudder : public Actuator {
  public:
   std::vector<ChannelSpec> CommandsRead() const override { return {{"rudder_deg", "deg", 0.0}}; }
@@ -23,7 +25,7 @@ class HiddenStateRudder : public Actuator {
     sig_ = m.Signal("rudder_rad");
   }
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
-    s[sig_] = io.cmd[cmd_] * (M_PI / 180.0) + 1e-9 * static_cast<double>(calls_++);  // the defect
+    s[sig_] = io.cmd[cmd_] * kRadPerDeg + 1e-9 * static_cast<double>(calls_++);  // the defect
   }
 
  private:

@@ -168,12 +168,13 @@ namespace {
 // The base of the cases: exactly one of scenario:, manoeuvre: and optimization:.
 void ReadBase(const ConfigNode& root, Spec& s) {
   const bool sc = root.Has("scenario"), ma = root.Has("manoeuvre"), op = root.Has("optimization");
-  if (sc + ma + op != 1)
+  const int bases = int{sc} + int{ma} + int{op};
+  if (bases != 1)
     (sc   ? root.Child("scenario")
      : ma ? root.Child("manoeuvre")
      : op ? root.Child("optimization")
           : root)
-        .Fail(sc + ma + op ? "names more than one base" : "names no base of the cases",
+        .Fail(bases > 1 ? "names more than one base" : "names no base of the cases",
               "exactly one of scenario: FILE, manoeuvre: {hull: FILE, type: ...} or optimization: FILE");
   std::string base_text;
   if (sc) {

@@ -33,7 +33,6 @@ namespace fs = boost::filesystem;
 namespace {
 
 constexpr double kLFt = 527.8;     // ship length, ft (seed lines 78, 309)
-constexpr double kLuc = 20.84765;  // L/u1, s (every program, e.g. seed line 6121)
 
 std::string Fmt(double v, int prec = 6) {
   std::ostringstream os;

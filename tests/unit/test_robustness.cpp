@@ -42,9 +42,14 @@ struct Outcome {
   double seconds = 0;
 };
 
+// A hang guard, not a timing: a hang never ends, while the slowest of these inputs takes about
+// 1.3 s of CPU in a Release build and 11 s of wall time in the ASan+UBSan build on a loaded
+// 2-core machine. 120 s tells the two apart on any machine CI uses.
+constexpr double kHangGuardS = 120;
+
 // Runs `f` in a forked child with a deadline of `limit_s` seconds. The child writes what
 // `f` threw (or "no error") to a pipe and exits; a child that crashes or overruns is reported.
-Outcome Isolated(const std::function<void()>& f, double limit_s = 10) {
+Outcome Isolated(const std::function<void()>& f, double limit_s = kHangGuardS) {
   Host();  // load the plugins once, in the parent, before forking
   int fds[2];
   if (::pipe(fds) != 0) return {"pipe failed"};
@@ -104,7 +109,7 @@ Outcome Isolated(const std::function<void()>& f, double limit_s = 10) {
 }
 
 // Checks that the child finished in time (no crash, no hang) and returns its message.
-std::string Message(const Outcome& o, double limit_s = 5) {
+std::string Message(const Outcome& o, double limit_s = kHangGuardS) {
   EXPECT_TRUE(o.finished) << (o.signal ? "crashed with signal " + std::to_string(o.signal)
                                        : "did not finish in time");
   EXPECT_LT(o.seconds, limit_s) << o.text;

@@ -23,14 +23,16 @@ std::vector<TypeRef> RegisteredTypes() {
   return helmsman_conformance::TypesOf(helmsman_test::Host().registry());
 }
 
-// A temporary directory per test process for the generated scenario files.
+// A temporary directory per test process for the generated scenario files. The name is never
+// destroyed: RemoveWorkDir's destructor reads it at exit, after function-local statics
+// constructed later than it are gone (ASan: heap-use-after-free).
 const std::string& WorkDir() {
-  static const std::string dir = [] {
+  static const std::string* const dir = new std::string([] {
     const fs::path p = fs::temp_directory_path() / fs::unique_path("helmsman-conformance-%%%%%%%%");
     fs::create_directories(p);
     return p.string();
-  }();
-  return dir;
+  }());
+  return *dir;
 }
 struct RemoveWorkDir {
   ~RemoveWorkDir() {

@@ -32,7 +32,7 @@ namespace fs = boost::filesystem;
 
 namespace {
 
-constexpr double kLFt = 527.8;     // ship length, ft (seed lines 78, 309)
+constexpr double kLFt = 527.8;  // ship length, ft (seed lines 78, 309)
 
 std::string Fmt(double v, int prec = 6) {
   std::ostringstream os;

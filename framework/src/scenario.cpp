@@ -1168,6 +1168,13 @@ void InWorld(Call& call, const WorldView& w) {
                       w.vessels[i].kin);
 }
 
+// The inputs a guidance law reads: the world view and its measurements, by channel name.
+void GuidanceInputs(Call& call, const GuidanceContext& g) {
+  InWorld(call, g.world);
+  for (std::size_t i = 0; i < g.measurements.size(); ++i)
+    call.In("measurement '" + (i < g.channels.size() ? g.channels[i] : std::to_string(i)) + "'",
+            g.measurements[i]);
+}
 }  // namespace
 
 void Hull::CheckedDerivatives(const CheckContext& c, double T, const double* x, const VesselSignals& s,
@@ -1260,10 +1267,7 @@ void Sensor::CheckedMeasure(const CheckContext& c, const WorldView& w, std::size
 void GuidanceLaw::CheckedUpdate(const CheckContext& c, const GuidanceContext& g, RunMemory* m,
                                 Commands& out) const {
   Call call(c, "Update");
-  InWorld(call, g.world);
-  for (std::size_t i = 0; i < g.measurements.size(); ++i)
-    call.In("measurement '" + (i < g.channels.size() ? g.channels[i] : std::to_string(i)) + "'",
-            g.measurements[i]);
+  GuidanceInputs(call, g);
   call.Go();
   const std::vector<ChannelSpec> written = CommandsWritten();
   const std::vector<double> before = call.Before(written, out);
@@ -1274,10 +1278,7 @@ void GuidanceLaw::CheckedUpdate(const CheckContext& c, const GuidanceContext& g,
 void GuidanceLaw::CheckedEvaluateContinuous(const CheckContext& c, const GuidanceContext& g,
                                             const RunMemory* m, Commands& out) const {
   Call call(c, "EvaluateContinuous");
-  InWorld(call, g.world);
-  for (std::size_t i = 0; i < g.measurements.size(); ++i)
-    call.In("measurement '" + (i < g.channels.size() ? g.channels[i] : std::to_string(i)) + "'",
-            g.measurements[i]);
+  GuidanceInputs(call, g);
   call.Go();
   const std::vector<ChannelSpec> written = CommandsWritten();
   const std::vector<double> before = call.Before(written, out);

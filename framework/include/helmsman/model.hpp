@@ -142,8 +142,8 @@ struct CheckContext {
   // commands and signals a component declares; without them (null) those are not checked.
   const std::vector<ChannelSpec>* commands = nullptr;
   const std::vector<ChannelSpec>* signals = nullptr;
-  // "vessel 'A', actuator 'rudder_servo' (type rudder_servo)",
-  // "vessels 'A' and 'B', interaction 'interaction_slopes' (type interaction_slopes)"
+  // "vessel 'A', actuator 'gear' (type steering_machine)",
+  // "vessels 'A' and 'B', interaction 'pair' (type <the model's registered type>)"
   std::string Describe() const;
 };
 

@@ -8,6 +8,7 @@ add_library(helmsman_core SHARED
   src/scenario.cpp
   src/simulator.cpp
   src/output.cpp
+  src/json.cpp
   src/hdf5_output.cpp
   src/optim.cpp)
 target_include_directories(helmsman_core PUBLIC

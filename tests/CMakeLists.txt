@@ -69,6 +69,7 @@ helmsman_add_test(helmsman_unit_tests unit
   unit/test_config_errors.cpp
   unit/test_numerical_and_output.cpp
   unit/test_robustness.cpp
+  unit/test_json.cpp
   ${CMAKE_SOURCE_DIR}/plugins/linear_3dof/linear_3dof.cpp)
 target_include_directories(helmsman_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/linear_3dof)
 

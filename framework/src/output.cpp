@@ -373,31 +373,5 @@ std::vector<double> MemoryRecorder::Column(const std::string& name) const {
   throw InternalError("no recorded column '" + name + "'");
 }
 
-std::string JsonEscape(const std::string& s) {
-  std::ostringstream o;
-  for (char c : s) {
-    switch (c) {
-      case '"':
-        o << "\\\"";
-        break;
-      case '\\':
-        o << "\\\\";
-        break;
-      case '\n':
-        o << "\\n";
-        break;
-      case '\t':
-        o << "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          o << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c);
-        } else {
-          o << c;
-        }
-    }
-  }
-  return o.str();
-}
 
 }  // namespace helmsman

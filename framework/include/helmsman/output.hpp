@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "helmsman/model.hpp"
+#include "helmsman/json.hpp"  // JsonEscape, FormatShortest (used with the writers here)
 
 namespace helmsman {
 
@@ -193,8 +194,5 @@ class Hdf5Recorder : public Recorder {
   std::vector<double> block_;  // column-major: column c's rows at c * kChunk
   std::size_t rows_ = 0, width_ = 0;
 };
-
-// Minimal JSON string escaping for summary files.
-std::string JsonEscape(const std::string& s);
 
 }  // namespace helmsman

@@ -19,8 +19,14 @@ struct Work {
   std::string dir;
   std::vector<std::string> links;
   Work() {
-    char tmpl[] = "/tmp/helmsman-fuzz-XXXXXX";
-    if (::mkdtemp(tmpl) == nullptr) throw std::runtime_error("fuzz: cannot make a temporary directory");
+    // In memory (/dev/shm, a tmpfs) where there is one: every input is written to a file, and
+    // on a disk file system (/tmp here is ext4) the writes cost more than small loads.
+    std::error_code ec;
+    std::string tmpl =
+        fs::is_directory("/dev/shm", ec) && ::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+    tmpl += "/helmsman-fuzz-XXXXXX";
+    if (::mkdtemp(tmpl.data()) == nullptr)
+      throw std::runtime_error("fuzz: cannot make a temporary directory");
     dir = tmpl;
   }
   ~Work() {

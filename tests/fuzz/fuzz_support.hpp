@@ -16,7 +16,8 @@
 
 namespace helmsman_fuzz {
 
-// The temporary directory of this process (/tmp/helmsman-fuzz-XXXXXX), removed at exit.
+// The temporary directory of this process (/dev/shm/helmsman-fuzz-XXXXXX, in memory, or
+// /tmp/helmsman-fuzz-XXXXXX where there is no /dev/shm), removed at exit.
 // It holds symbolic links into the source tree so that the tree's relative paths resolve
 // (see fuzz_config.cpp); removing it removes the links, never what they point to.
 const std::string& WorkDir();

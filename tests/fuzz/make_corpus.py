@@ -62,10 +62,25 @@ def urdf_seeds(src: pathlib.Path, out: pathlib.Path) -> None:
         write(out / "urdf", flat_name(src, f), f.read_bytes())
 
 
+# The readers of fuzz_csv.cpp that read each CSV file of the tree (its first-line tag
+# "# fuzz: <reader>" chooses one); every file is also a seed of the plain CsvTable reader.
+CSV_READERS = {
+    "slopes_Y_force.csv": ["slopes_y", "fit_slopes"],
+    "slopes_N_moment.csv": ["slopes_n", "fit_slopes"],
+    "slopes_uncertain_cells.csv": ["uncertain"],
+    "famic_coefficients.csv": ["famic", "fit_famic"],
+    "table_III_4_switching_points.csv": ["fit_switching"],
+    "validation-targets.csv": ["targets"],
+}
+
+
 def csv_seeds(src: pathlib.Path, out: pathlib.Path) -> None:
     files = sorted((src / "configs").rglob("*.csv")) + sorted((src / "plugins").glob("*/data/*.csv"))
     for f in files:
-        write(out / "csv", flat_name(src, f), f.read_bytes())
+        text = f.read_bytes()
+        write(out / "csv", flat_name(src, f), text)
+        for reader in CSV_READERS.get(f.name, []):
+            write(out / "csv", f"{reader}__{flat_name(src, f)}", f"# fuzz: {reader}\n".encode() + text)
 
 
 def leaves(node, path=""):

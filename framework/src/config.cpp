@@ -386,6 +386,16 @@ ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<Shared> shared, std::str
   if (shared_) file_ = shared_->file;
 }
 
+const char* FileTypeName(unsigned st_mode) {
+  const mode_t m = static_cast<mode_t>(st_mode);
+  if (S_ISDIR(m)) return "a directory";
+  if (S_ISFIFO(m)) return "a FIFO (named pipe)";
+  if (S_ISSOCK(m)) return "a socket";
+  if (S_ISCHR(m)) return "a character device";
+  if (S_ISBLK(m)) return "a block device";
+  return "not a regular file";
+}
+
 std::string PathLengthProblem(const std::string& path) {
   std::size_t longest = 0, start = 0;
   for (std::size_t i = 0; i <= path.size(); ++i) {
@@ -407,15 +417,6 @@ std::string PathLengthProblem(const std::string& path) {
 }
 
 namespace {
-const char* FileTypeName(mode_t m) {
-  if (S_ISDIR(m)) return "a directory";
-  if (S_ISFIFO(m)) return "a FIFO (named pipe)";
-  if (S_ISSOCK(m)) return "a socket";
-  if (S_ISCHR(m)) return "a character device";
-  if (S_ISBLK(m)) return "a block device";
-  return "not a regular file";
-}
-
 std::string SizeText(std::uintmax_t bytes) {
   if (bytes % (1u << 20) == 0) return std::to_string(bytes >> 20) + " MB";
   return std::to_string(bytes) + " bytes";

@@ -828,22 +828,6 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   }
 };
 
-namespace {
-// Bitwise equality of two command sets (an unset command is NaN, equal to itself here),
-// compared inline: these are one or two values, not worth a call to memcmp.
-inline bool SameCommands(const Commands& a, const Commands& b) {
-  const std::size_t n = a.v.size();
-  if (n != b.v.size()) return false;
-  for (std::size_t k = 0; k < n; ++k) {
-    std::uint64_t x, y;
-    std::memcpy(&x, &a.v[k], sizeof x);
-    std::memcpy(&y, &b.v[k], sizeof y);
-    if (x != y) return false;
-  }
-  return true;
-}
-}  // namespace
-
 // Order of one evaluation:
 //  1. actuator outputs (rudder angle, plant speed) with the held commands -> kinematics;
 //  2. continuous guidance parts (sensors measured now) and scripted events -> commands;

@@ -277,20 +277,6 @@ void RecordRow(const Scenario& s, ScenarioData& d, const RecordPlan& plan, std::
                         std::to_string(plan.width) + " columns");
 }
 
-// Bitwise equality of two command sets (an unset command is NaN, equal to itself here),
-// compared inline: these are one or two values, not worth a call to memcmp.
-bool SameCommands(const Commands& a, const Commands& b) {
-  const std::size_t n = a.v.size();
-  if (n != b.v.size()) return false;
-  for (std::size_t k = 0; k < n; ++k) {
-    std::uint64_t x, y;
-    std::memcpy(&x, &a.v[k], sizeof x);
-    std::memcpy(&y, &b.v[k], sizeof y);
-    if (x != y) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 // The step loop. Every evaluation of the outputs (EvaluateOutputs) is a pure function of

@@ -37,6 +37,8 @@ struct InputLimits {
 // "" if `path` is short enough to name a file here, else what is wrong with it, e.g.
 // "the path has a name of 300 bytes; at most 255 bytes per name and 4095 in all".
 std::string PathLengthProblem(const std::string& path);
+// What a stat() mode that is not a regular file is: "a directory", "a FIFO (named pipe)", ...
+const char* FileTypeName(unsigned st_mode);
 
 // Reads a whole input file. It must be a regular file: a directory, FIFO, socket or device
 // is refused before it is opened (nothing blocks), and so is a file of more than max_bytes.

@@ -13,6 +13,8 @@
 //    Hull::force_unit_N() / moment_unit_Nm() (the thesis hulls: the SNAME prime system).
 #pragma once
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <string>
@@ -96,6 +98,20 @@ struct Commands {
   double& operator[](std::size_t i) { return v[i]; }
   double operator[](std::size_t i) const { return v[i]; }
 };
+
+// Bitwise equality of two command sets (an unset command is NaN, equal to itself here),
+// compared inline: these are one or two values, not worth a call to memcmp.
+inline bool SameCommands(const Commands& a, const Commands& b) {
+  const std::size_t n = a.v.size();
+  if (n != b.v.size()) return false;
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint64_t x, y;
+    std::memcpy(&x, &a.v[k], sizeof x);
+    std::memcpy(&y, &b.v[k], sizeof y);
+    if (x != y) return false;
+  }
+  return true;
+}
 
 // Signals of one vessel during one derivative evaluation: the external generalised forces
 // (sums; in the hull's force units, Hull::force_unit_N / moment_unit_Nm) and the named

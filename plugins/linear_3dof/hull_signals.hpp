@@ -43,4 +43,23 @@ struct ThesisHullSignals {
   std::size_t rudder = 0, speed_set = 0, speed_u = 0, speed_offset = 0, eq_X = 0, eq_Y = 0, eq_N = 0;
 };
 
+// What the thesis-style hulls share around their own Derivatives(): they read these
+// signals, their surge speed may be set by a plant, and they record the rudder angle.
+class ThesisHull : public Hull {
+ public:
+  std::vector<ChannelSpec> SignalsRead() const override { return ThesisHullSignals::Specs(); }
+  void Connect(const ChannelMap& m) override { sig_.Connect(m); }
+  double EffectiveSpeed(const double* x, const VesselSignals& s) const override {
+    return sig_.Effective(x, s);
+  }
+  Columns RecordColumns() const override { return {{"rudder_deg"}}; }
+  void Record(const double*, const VesselSignals& s, double* out) const override {
+    out[0] = s[sig_.rudder] * (180.0 / 3.14159265358979323846);
+  }
+  const ThesisHullSignals& signals() const { return sig_; }
+
+ protected:
+  ThesisHullSignals sig_;
+};
+
 }  // namespace helmsman

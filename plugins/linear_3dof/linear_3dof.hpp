@@ -23,26 +23,15 @@ struct CodeForm {
   explicit CodeForm(const Coefficients& c);
 };
 
-class Linear3Dof : public Hull {
+class Linear3Dof : public ThesisHull {
  public:
   explicit Linear3Dof(const HullContext& ctx);
   std::vector<StateSpec> States() const override;
   void Derivatives(double T, const double* x, const VesselSignals& s, double* dxdT) const override;
-  std::vector<ChannelSpec> SignalsRead() const override { return ThesisHullSignals::Specs(); }
-  void Connect(const ChannelMap& m) override { sig_.Connect(m); }
-  double EffectiveSpeed(const double* x, const VesselSignals& s) const override {
-    return sig_.Effective(x, s);
-  }
-  Columns RecordColumns() const override { return {{"rudder_deg"}}; }
-  void Record(const double*, const VesselSignals& s, double* out) const override {
-    out[0] = s[sig_.rudder] * (180.0 / 3.14159265358979323846);
-  }
   const CodeForm& code() const { return k_; }
-  const ThesisHullSignals& signals() const { return sig_; }
 
  private:
   CodeForm k_;
-  ThesisHullSignals sig_;
 };
 
 }  // namespace helmsman::linear3dof

@@ -95,27 +95,16 @@ class Expansion {
   int width_ = 0;                      // the longest of the three sums
 };
 
-class Nonlinear3Dof : public Hull {
+class Nonlinear3Dof : public ThesisHull {
  public:
   explicit Nonlinear3Dof(const HullContext& ctx);
   Nonlinear3Dof(const Expansion& e, const HullContext& ctx);
   std::vector<StateSpec> States() const override;
   void Derivatives(double T, const double* x, const VesselSignals& s, double* dxdT) const override;
-  std::vector<ChannelSpec> SignalsRead() const override { return ThesisHullSignals::Specs(); }
-  void Connect(const ChannelMap& m) override { sig_.Connect(m); }
-  double EffectiveSpeed(const double* x, const VesselSignals& s) const override {
-    return sig_.Effective(x, s);
-  }
-  Columns RecordColumns() const override { return {{"rudder_deg"}}; }
-  void Record(const double*, const VesselSignals& s, double* out) const override {
-    out[0] = s[sig_.rudder] * (180.0 / 3.14159265358979323846);
-  }
   const Expansion& expansion() const { return e_; }
-  const ThesisHullSignals& signals() const { return sig_; }
 
  private:
   Expansion e_;
-  ThesisHullSignals sig_;
 };
 
 }  // namespace helmsman::nonlinear3dof

@@ -1,42 +1,42 @@
-# The reproduction of the thesis's validation targets (used by the CLI and by tests).
-add_library(helmsman_reproduce STATIC reproduce/reproduce.cpp)
-target_include_directories(helmsman_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/reproduce)
-target_link_libraries(helmsman_reproduce PUBLIC helmsman_core helmsman_optimize PRIVATE waves_uhrin1976_kernel helmsman_fit)
+# The application library helmsman_app: the verbs as functions with typed options and
+# results (tools/app; issue 13) and the parts they are built from: optimisation objectives
+# from configuration (optimize/, configs/optimize/README.md), least-squares polynomial fits
+# (fit/, tools/fit/README.md), standard manoeuvres, metrics and the IMO check (manoeuvre/,
+# tools/manoeuvre/README.md), sweeps and Monte Carlo campaigns (sweep/, tools/sweep/README.md)
+# and the reproduction of the thesis's validation targets (reproduce/). It is used by the
+# CLI below, by python/ and by tests/. Every .cpp of these folders belongs to it (the glob is
+# checked at each build); a verb's *_cmd.cpp is CLI code of a verb not yet moved to tools/app.
+file(GLOB HELMSMAN_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp optimize/*.cpp fit/*.cpp manoeuvre/*.cpp sweep/*.cpp
+     reproduce/*.cpp)
+list(FILTER HELMSMAN_APP_SOURCES EXCLUDE REGEX "_cmd\\.cpp$")
+add_library(helmsman_app STATIC ${HELMSMAN_APP_SOURCES})
+set_target_properties(helmsman_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Headers are included as "app/run.hpp"; the parts' own folders stay on the path for the
+# includes of today ("optimize.hpp", "sweep.hpp", ...).
+target_include_directories(helmsman_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/optimize
+                           ${CMAKE_CURRENT_SOURCE_DIR}/fit ${CMAKE_CURRENT_SOURCE_DIR}/manoeuvre
+                           ${CMAKE_CURRENT_SOURCE_DIR}/sweep ${CMAKE_CURRENT_SOURCE_DIR}/reproduce)
+target_link_libraries(helmsman_app PUBLIC helmsman_core Boost::filesystem Threads::Threads
+                      PRIVATE waves_uhrin1976_kernel)
+target_compile_definitions(helmsman_app PRIVATE HELMSMAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The names of the libraries it replaces (tests/, python/, tests/fuzz/ and tools/bench/ link them).
+foreach(part optimize fit manoeuvre sweep reproduce)
+  add_library(helmsman_${part} ALIAS helmsman_app)
+endforeach()
 
-# Least-squares polynomial fits (helmsman fit; tools/fit/README.md).
-add_library(helmsman_fit STATIC fit/polyfit.cpp fit/fit_data.cpp)
-target_include_directories(helmsman_fit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fit)
-target_link_libraries(helmsman_fit PUBLIC helmsman_core)
-
-# Optimisation objectives from configuration (helmsman optimize; configs/optimize/README.md).
-add_library(helmsman_optimize STATIC optimize/optimize.cpp)
-target_include_directories(helmsman_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/optimize)
-target_link_libraries(helmsman_optimize PUBLIC helmsman_core Boost::filesystem Threads::Threads)
-
-add_executable(helmsman helmsman.cpp)
-# helmsman optimize (tools/optimize_cmd.cpp)
-target_sources(helmsman PRIVATE optimize_cmd.cpp)
-target_link_libraries(helmsman PRIVATE helmsman_optimize)
-target_link_libraries(helmsman PRIVATE helmsman_core helmsman_reproduce Boost::program_options)
+# The CLI build/bin/helmsman: tools/cli (main.cpp, the verb table verbs.cpp, one file per
+# verb), and the *_cmd.cpp of the verbs not yet moved to tools/app.
+file(GLOB HELMSMAN_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp *_cmd.cpp manoeuvre/*_cmd.cpp helmsman.cpp)
+add_executable(helmsman ${HELMSMAN_CLI_SOURCES})
+target_link_libraries(helmsman PRIVATE helmsman_app helmsman_core Boost::program_options)
 target_compile_definitions(helmsman PRIVATE HELMSMAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-# helmsman fit (tools/fit_cmd.cpp)
-target_sources(helmsman PRIVATE fit_cmd.cpp)
-target_link_libraries(helmsman PRIVATE helmsman_fit)
 set_target_properties(helmsman PROPERTIES BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS helmsman RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS plot DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME helmsman-plot)
 
-if(HELMSMAN_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  find_package(benchmark REQUIRED)
-  add_subdirectory(bench)
-endif()
-# Sweeps and Monte Carlo campaigns (helmsman sweep; tools/sweep/README.md), on threads and,
-# when OpenMPI and Boost.MPI are installed (tools/setup installs them), on MPI ranks.
-add_library(helmsman_sweep STATIC sweep/sweep.cpp)
-target_include_directories(helmsman_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sweep)
-target_link_libraries(helmsman_sweep PUBLIC helmsman_core helmsman_optimize helmsman_manoeuvre Boost::filesystem)
-target_sources(helmsman PRIVATE sweep_cmd.cpp)
-target_link_libraries(helmsman PRIVATE helmsman_sweep)
+# helmsman sweep and optimize --restarts run on threads and, when OpenMPI and Boost.MPI are
+# installed (tools/setup installs them), on MPI ranks (sweep/dealer.hpp). Only the CLI is built
+# with MPI: the library never includes dealer.hpp (tools/app/dealing.hpp).
 find_package(MPI COMPONENTS CXX QUIET)
 find_package(Boost 1.74 QUIET COMPONENTS mpi serialization)
 if(MPI_CXX_FOUND AND Boost_MPI_FOUND)
@@ -49,9 +49,7 @@ else()
   message(STATUS "helmsman sweep: no MPI found (threads only); install libboost-mpi-dev openmpi-bin")
 endif()
 
-# Standard manoeuvres: metrics, IMO check, helmsman manoeuvre (tools/manoeuvre/README.md).
-add_library(helmsman_manoeuvre STATIC manoeuvre/manoeuvre_metrics.cpp manoeuvre/manoeuvre_run.cpp manoeuvre/approach.cpp)
-target_include_directories(helmsman_manoeuvre PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/manoeuvre)
-target_link_libraries(helmsman_manoeuvre PUBLIC helmsman_core Boost::filesystem)
-target_sources(helmsman PRIVATE manoeuvre/manoeuvre_cmd.cpp)
-target_link_libraries(helmsman PRIVATE helmsman_manoeuvre)
+if(HELMSMAN_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,8 +1,5 @@
-// helmsman: the command-line tool.
-//   helmsman run SCENARIO.yaml [--out DIR] [--set key.path=value ...] [--plugin-dir DIR ...]
-//   helmsman check FILE...
-//   helmsman plugins
-// Exit codes: 0 ok, 1 error in input/model (message on stderr), 2 usage error.
+// The verbs run, check, plugins and interaction (temporary: called by tools/cli/<verb>.cpp
+// until they move to tools/app/<verb>.{hpp,cpp}).
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/filesystem.hpp>
 #include <boost/program_options.hpp>
@@ -20,12 +17,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "commands.hpp"
+#include "cli/verbs.hpp"
 #include "optimize.hpp"
 #include "helmsman/output.hpp"
-#include "reproduce.hpp"
-#include "fit_cmd.hpp"
-#include "manoeuvre/manoeuvre_cmd.hpp"
 #include "helmsman/plugin.hpp"
 #include "helmsman/scenario.hpp"
 #include "helmsman/simulator.hpp"
@@ -36,67 +30,6 @@ namespace fs = boost::filesystem;
 using namespace helmsman;
 
 namespace {
-
-const char* kUsage =
-    "usage: helmsman <command> [options]\n"
-    "commands:\n"
-    "  run SCENARIO.yaml [--out DIR] [--set key.path=value ...]   run a scenario, write\n"
-    "                      DIR/timeseries.csv and DIR/summary.json (default DIR: out/<scenario>)\n"
-    "      [--format csv|hdf5] [--columns PATTERN,...]\n"
-    "                      hdf5: DIR/timeseries.h5 instead of the CSV (tools/plot_lib/README.md);\n"
-    "                      --columns: only the columns matching the glob patterns, e.g. 'A.*,t_s';\n"
-    "                      every N-th step only: --set time.record_every=N\n"
-    "  check FILE...       load and validate scenario (and optimisation) files without running them\n"
-    "  plugins             list plugin libraries and the types they register\n"
-    "  interaction [--model TYPE ...] [--param TYPE.key=value ...] [--dx-min L] [--dx-max L]\n"
-    "              [--dx-step L] [--dy L,L,...] [--cdot1 U] [--cdot2 U] [--out DIR]\n"
-    "                      tabulate interaction models over an ADX x ADY grid: DIR/interaction_grid.csv,\n"
-    "                      DIR/interaction_compare.csv (SLOPES-FAMIC differences); plot with tools/plot "
-    "DIR;\n"
-    "                      --cdot1/--cdot2 (surge speeds of A/B) act only through a model's speed factor,\n"
-    "                      e.g. --param interaction_famic.speed_factor=reference_speed_squared\n"
-    "  reproduce [--out DIR] [--source DIR] [--no-plots]\n"
-    "                      measure the thesis's validation targets V01-V49: DIR/reproduction.csv and\n"
-    "                      DIR/reproduction.md with figures (default DIR: out/reproduce)\n"
-    "  optimize OPT.yaml [--out DIR] [--threads N]\n"
-    "                      minimise the cost of an optimisation file (configs/optimize): DIR/best.json,\n"
-    "                      DIR/history.csv; resumes from DIR/checkpoint (default DIR: out/optimize/<name>)\n"
-    "  fit switching-curve [--orders 1-5] [--data FILE.csv] [--out DIR]\n"
-    "  fit interaction [--table y|n|both] [--orders thesis|auto|N|N,N,...] [--out DIR]\n"
-    "                      least-squares polynomial fits (Table III-5; Tables C-1/C-2 on the SLOPES\n"
-    "                      data): DIR/fit_*.csv and DIR/fit_*_summary.json (default DIR: out/fit)\n"
-    "  manoeuvre HULL.yaml [--type turning_circle|zigzag_10_10|zigzag_20_20|pull_out|spiral|all]\n"
-    "            [--out DIR] [--dt_T X] [--sample_T X] [--side starboard|port|both] [--no-plots]\n"
-    "            [--approach trimmed|zero_rudder] [--propeller-speed N]\n"
-    "                      standard manoeuvres from a steady approach, metrics and the IMO MSC.137(76)\n"
-    "                      check: DIR/<type>[_port]/timeseries.csv, DIR/<type>[_port]/summary.json,\n"
-    "                      DIR/report.md (default DIR: out/manoeuvre/<hull>)\n"
-    "  sweep SWEEP.yaml [--out DIR] [--threads N] [--stop-after N] [--format csv|hdf5]\n"
-    "                      a campaign of cases (grid, cases, latin_hypercube, monte_carlo) on threads, or\n"
-    "                      on MPI ranks under mpirun: DIR/results.csv, DIR/summary.json; resumes from\n"
-    "                      DIR/journal (default DIR: out/sweeps/<name>)\n"
-    "common options:\n"
-    "  --plugin-dir DIR    also load plugins from DIR (repeatable; HELMSMAN_PLUGIN_PATH too)\n"
-    "  -q, --quiet         no progress output\n";
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-// Loads the plugin search path; what the loader skipped (e.g. a FIFO named like a plugin)
-// is a warning on stderr.
-void LoadPlugins(PluginHost& host, const std::vector<std::string>& extra) {
-  host.LoadSearchPath(extra);
-  for (const auto& w : host.warnings()) std::cerr << "helmsman: warning: " << w << "\n";
-}
-
-// The plugin host of this process, never destroyed: the plugin libraries stay loaded until
-// exit, so nothing that came from them (an exception in flight to main's handlers, a
-// scenario object) can outlive its code.
-PluginHost& ProcessHost() {
-  static PluginHost* host = new PluginHost();
-  return *host;
-}
 
 std::string Num(double v) {
   if (!std::isfinite(v)) return "null";
@@ -218,6 +151,8 @@ std::vector<std::size_t> ColumnsOption(const std::string& text, const std::vecto
   return keep;
 }
 
+}  // namespace
+
 int CmdRun(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs, bool quiet) {
   po::options_description od("run");
   std::string out, format = "csv", columns;
@@ -232,8 +167,7 @@ int CmdRun(const std::vector<std::string>& args, const std::vector<std::string>&
   if (files.size() != 1) throw UsageError("run needs exactly one SCENARIO.yaml");
   if (format != "csv" && format != "hdf5")
     throw UsageError("--format " + format + ": give csv (timeseries.csv) or hdf5 (timeseries.h5)");
-  PluginHost& host = ProcessHost();
-  LoadPlugins(host, plugin_dirs);
+  PluginHost& host = CliHost(CliContext{plugin_dirs, false});
   auto scenario = Scenario::Load(files[0], host, sets);
   std::vector<std::size_t> keep;
   if (vm.count("columns")) keep = ColumnsOption(columns, RecordColumns(*scenario));
@@ -284,6 +218,7 @@ int CmdRun(const std::vector<std::string>& args, const std::vector<std::string>&
 
 // An optimisation file (configs/optimize/README.md) has a top-level `optimizer:` map.
 // (Read through ConfigNode: a FIFO, an oversized file or an alias cycle is refused there.)
+namespace {
 bool IsOptimisationFile(const std::string& f) {
   try {
     const ConfigNode root = ConfigNode::LoadFile(f);
@@ -294,10 +229,11 @@ bool IsOptimisationFile(const std::string& f) {
   }
 }
 
+}  // namespace
+
 int CmdCheck(const std::vector<std::string>& files, const std::vector<std::string>& plugin_dirs) {
   if (files.empty()) throw UsageError("check needs at least one FILE");
-  PluginHost& host = ProcessHost();
-  LoadPlugins(host, plugin_dirs);
+  PluginHost& host = CliHost(CliContext{plugin_dirs, false});
   int bad = 0;
   for (const auto& f : files) {
     try {
@@ -322,8 +258,7 @@ int CmdCheck(const std::vector<std::string>& files, const std::vector<std::strin
 int CmdPlugins(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs) {
   if (!args.empty())
     throw UsageError("plugins takes no arguments: unexpected argument '" + args.front() + "'");
-  PluginHost& host = ProcessHost();
-  LoadPlugins(host, plugin_dirs);
+  PluginHost& host = CliHost(CliContext{plugin_dirs, false});
   std::cout << "libraries:\n";
   for (const auto& l : host.libraries())
     std::cout << "  " << l.name << " " << l.version << "  " << l.path << "\n";
@@ -405,8 +340,7 @@ int CmdInteraction(const std::vector<std::string>& args, const std::vector<std::
                        "); add --model " + type + " or drop the --param");
     }
   }
-  PluginHost& host = ProcessHost();
-  LoadPlugins(host, plugin_dirs);
+  PluginHost& host = CliHost(CliContext{plugin_dirs, false});
   // Each model's parameters as a small YAML map (--param TYPE.key=value).
   std::vector<std::unique_ptr<InteractionModel>> built;
   for (const auto& m : models) {
@@ -474,97 +408,4 @@ int CmdInteraction(const std::vector<std::string>& args, const std::vector<std::
   dir.Keep();
   std::cout << "wrote " << out << "/interaction_grid.csv and " << out << "/interaction_compare.csv\n";
   return 0;
-}
-
-// The repository (configs/, tools/plot): --source, else the source tree this binary was
-// built from, else <prefix>/share/helmsman.
-std::string SourceDir(const std::string& given) {
-  if (!given.empty()) return given;
-  if (fs::exists(fs::path(HELMSMAN_SOURCE_DIR) / "configs")) return HELMSMAN_SOURCE_DIR;
-  auto exe = boost::dll::program_location();
-  auto share = exe.parent_path().parent_path() / "share" / "helmsman";
-  if (fs::exists(share / "configs")) return share.string();
-  throw UsageError("cannot find the Helmsman configs; pass --source DIR");
-}
-
-int CmdReproduce(const std::vector<std::string>& args, const std::vector<std::string>& plugin_dirs,
-                 bool quiet) {
-  po::options_description od("reproduce");
-  std::string out = "out/reproduce", source;
-  bool no_plots = false;
-  od.add_options()("out", po::value(&out))("source", po::value(&source))("no-plots",
-                                                                         po::bool_switch(&no_plots));
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(od).run(), vm);
-  po::notify(vm);
-  source = SourceDir(source);
-  PluginHost& host = ProcessHost();
-  LoadPlugins(host, plugin_dirs);
-  OutputDir dir(out);
-  dir.Create();
-  reproduce::Context ctx(host, source, out);
-  // Targets on every hardware thread, figures plotted meanwhile (tools/reproduce).
-  auto rows = reproduce::WriteReport(ctx, !no_plots, [&](const std::string& id) {
-    if (!quiet && isatty(2)) std::cerr << "\rreproduce: " << id << "   " << std::flush;
-  });
-  if (!quiet && isatty(2)) std::cerr << "\r" << std::string(40, ' ') << "\r";
-  int pass = 0, dev = 0, ny = 0;
-  for (const auto& r : rows) (r.status == "pass" ? pass : r.status == "deviates" ? dev : ny)++;
-  std::cout << "reproduce: " << pass << " pass, " << dev << " deviate, " << ny << " not yet, of "
-            << rows.size() << " targets; wrote " << out << "/reproduction.csv and " << out
-            << "/reproduction.md\n";
-  dir.Keep();
-  return 0;
-}
-
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  InstallInterruptCleanup();  // Ctrl-C leaves no temporary files
-  try {
-    // Global options anywhere on the line.
-    std::vector<std::string> rest, plugin_dirs;
-    bool quiet = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-      if (args[i] == "--plugin-dir") {
-        if (i + 1 >= args.size()) throw UsageError("--plugin-dir needs a directory");
-        plugin_dirs.push_back(args[++i]);
-      } else if (args[i] == "-q" || args[i] == "--quiet") {
-        quiet = true;
-      } else if (args[i] == "-h" || args[i] == "--help") {
-        std::cout << kUsage;
-        return 0;
-      } else {
-        rest.push_back(args[i]);
-      }
-    }
-    if (rest.empty()) throw UsageError("no command given");
-    const std::string cmd = rest.front();
-    rest.erase(rest.begin());
-    if (cmd == "run") return CmdRun(rest, plugin_dirs, quiet);
-    if (cmd == "check") return CmdCheck(rest, plugin_dirs);
-    if (cmd == "plugins") return CmdPlugins(rest, plugin_dirs);
-    if (cmd == "interaction") return CmdInteraction(rest, plugin_dirs);
-    if (cmd == "reproduce") return CmdReproduce(rest, plugin_dirs, quiet);
-    if (cmd == "optimize") return CmdOptimize(rest, plugin_dirs, quiet);
-    if (cmd == "fit") return CmdFit(rest, plugin_dirs, quiet);
-    if (cmd == "manoeuvre") return CmdManoeuvre(rest, plugin_dirs, quiet);
-    if (cmd == "sweep") return CmdSweep(rest, plugin_dirs, quiet);
-    throw UsageError(
-        "unknown command '" + cmd +
-        "'; commands: run, check, plugins, interaction, reproduce, optimize, fit, manoeuvre, sweep");
-  } catch (const UsageError& e) {
-    std::cerr << "helmsman: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const po::error& e) {
-    std::cerr << "helmsman: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const Error& e) {
-    std::cerr << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "helmsman: internal error: " << e.what() << "\n";
-    return 3;
-  }
 }

@@ -19,7 +19,10 @@ import os
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.artist  # noqa: E402
+import matplotlib.collections  # noqa: E402
 import matplotlib.patches  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -79,6 +82,20 @@ def _load_timeseries(path):
     data = rows[1:]
     if not data:
         raise RunError(path, "no data rows")
+    try:  # every row complete and numeric (the usual case): one conversion
+        values = np.array(data, dtype=float)
+    except ValueError:
+        values = None
+    if values is None or values.shape != (len(data), len(header)):
+        values = _parse_rows(path, header, data)
+    columns = {h: values[:, j].copy() for j, h in enumerate(header)}
+    if not np.all(np.isfinite(columns["t_s"])):
+        raise RunError(path, "column 't_s' has non-finite values")
+    return columns
+
+
+def _parse_rows(path, header, data):
+    """The rows as floats cell by cell, naming the first bad one (RunError)."""
     values = np.empty((len(data), len(header)), dtype=float)
     for i, row in enumerate(data):
         line = i + 2
@@ -91,10 +108,7 @@ def _load_timeseries(path):
             except ValueError:
                 raise RunError(path, "line %d, column '%s': not a number: %r"
                                % (line, header[j], cell))
-    columns = {h: values[:, j].copy() for j, h in enumerate(header)}
-    if not np.all(np.isfinite(columns["t_s"])):
-        raise RunError(path, "column 't_s' has non-finite values")
-    return columns
+    return values
 
 
 def _load_timeseries_h5(path):
@@ -221,12 +235,64 @@ def _title(summary, what):
     return "%s: %s" % (summary.get("scenario", "?"), what)
 
 
+class _MinorGrid(matplotlib.artist.Artist):
+    """The minor grid and the minor tick marks of a linear axes (AutoMinorLocator, ticks
+    pointing in on all four sides), drawn as two line collections per axis.
+
+    It is the picture of ``ax.minorticks_on()`` with a minor grid, without its cost:
+    matplotlib makes a Tick of five artists for every minor tick, which took about a quarter
+    of the plotting time of ``helmsman reproduce``. The positions are computed when the
+    figure is drawn, after the final limits (and the equal aspect) are known."""
+
+    GRID = dict(colors="0.85", linewidths=0.3, linestyles="-")
+
+    def __init__(self, ax):
+        super().__init__()
+        self._ax = ax
+        self.set_zorder(0.5)  # with the major grid, below the data (set_axisbelow)
+        self.set_in_layout(False)
+
+    def draw(self, renderer):
+        ax = self._ax
+        if not self.get_visible() or ax.bbox.width <= 0 or ax.bbox.height <= 0:
+            return
+        rc = matplotlib.rcParams
+        for axis, transform, across_px, name in ((ax.xaxis, ax.get_xaxis_transform(), ax.bbox.height, "xtick"),
+                                                 (ax.yaxis, ax.get_yaxis_transform(), ax.bbox.width, "ytick")):
+            locator = matplotlib.ticker.AutoMinorLocator()
+            locator.set_axis(axis)
+            lo, hi = sorted(axis.get_view_interval())
+            major = axis.get_majorticklocs()
+            tol = 1e-9 * max(abs(hi - lo), 1e-300)
+            locs = [v for v in locator() if lo - tol <= v <= hi + tol
+                    and not np.any(np.abs(np.asarray(major) - v) <= tol)]
+            if not locs:
+                continue
+            tick = renderer.points_to_pixels(rc[name + ".minor.size"]) / across_px  # axes fraction
+            grid, marks = [], []
+            for v in locs:
+                grid.append([(v, 0.0), (v, 1.0)])
+                marks += [[(v, 0.0), (v, tick)], [(v, 1.0), (v, 1.0 - tick)]]
+            if axis is ax.yaxis:  # (x axes fraction, y data)
+                grid = [[(a[1], a[0]) for a in seg] for seg in grid]
+                marks = [[(a[1], a[0]) for a in seg] for seg in marks]
+            for segs, style in ((grid, self.GRID),
+                                (marks, dict(colors=rc[name + ".color"], linewidths=rc[name + ".minor.width"]))):
+                lc = matplotlib.collections.LineCollection(segs, transform=transform, **style)
+                lc.set_clip_on(False)
+                lc.draw(renderer)
+
+
 def _grid(ax):
+    """Graph paper: a major and a minor grid, tick marks pointing in on all four sides."""
     ax.grid(True, which="major", color="0.6", linestyle="-", linewidth=0.4)
-    ax.minorticks_on()
-    ax.grid(True, which="minor", color="0.85", linestyle="-", linewidth=0.3)
     ax.set_axisbelow(True)
     ax.tick_params(direction="in", which="both", top=True, right=True)
+    if ax.xaxis.get_scale() == "linear" and ax.yaxis.get_scale() == "linear":
+        ax.add_artist(_MinorGrid(ax))
+    else:
+        ax.minorticks_on()
+        ax.grid(True, which="minor", color="0.85", linestyle="-", linewidth=0.3)
 
 
 def _new_figure(nrows=1, height=None):

@@ -170,6 +170,29 @@ def main():
         check(len(err.strip().splitlines()) == 1, "error message is one line")
         check(not any(f.endswith(".png") for f in os.listdir(run3)), "no PNGs on error")
 
+        # 3b. a cell that is not a number, and a short row: the first bad one is named
+        run3b = os.path.join(tmp, "run_bad_cell")
+        fabricate(run3b)
+        csv3b = os.path.join(run3b, "timeseries.csv")
+        with open(csv3b) as fh:
+            lines = fh.read().splitlines()
+        cells = lines[5].split(",")
+        cells[2] = "x1"
+        lines[5] = ",".join(cells)
+        lines[7] = ",".join(lines[7].split(",")[:-1])
+        with open(csv3b, "w") as fh:
+            fh.write("\n".join(lines) + "\n")
+        rc, out, err = run(run3b)
+        check(rc != 0 and ("tools/plot: error: %s: line 6, column 'A.x_L': not a number: 'x1'" % csv3b)
+              in err, "bad cell named (rc=%d, stderr=%r)" % (rc, err.strip()))
+        cells[2] = "0"
+        lines[5] = ",".join(cells)
+        with open(csv3b, "w") as fh:
+            fh.write("\n".join(lines) + "\n")
+        rc, out, err = run(run3b)
+        check(rc != 0 and ("tools/plot: error: %s: line 8: 21 fields, header has 22" % csv3b) in err,
+              "short row named (rc=%d, stderr=%r)" % (rc, err.strip()))
+
         # 4. missing summary.json
         run4 = os.path.join(tmp, "run_no_summary")
         fabricate(run4, summary_ok=False)

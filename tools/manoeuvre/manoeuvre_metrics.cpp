@@ -443,97 +443,73 @@ std::vector<ImoCheck> ImoZigzag20(const ZigzagMetrics& m) {
 }
 
 // ---------------------------------------------------------------------------------------
-std::string JsonNum(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream os;
-  os << std::setprecision(10) << v;
-  return os.str();
+void WriteJson(JsonWriter& j, const TurningMetrics& m, double ts) {
+  j.BeginObject();
+  j.Field("execute_T", m.execute_T).Field("side", m.side > 0 ? "starboard" : "port");
+  j.Field("rudder_deg", m.rudder_deg).Field("advance_L", m.advance_L).Field("transfer_L", m.transfer_L);
+  j.Field("tactical_diameter_L", m.tactical_diameter_L).Field("advance_180_L", m.advance_180_L);
+  j.Field("time_to_90_s", m.t90_s).Field("time_to_180_s", m.t180_s);
+  j.Field("time_to_90_T", m.T90).Field("time_to_180_T", m.T180);
+  j.Field("steady", m.steady).Field("steady_diameter_L", m.steady_diameter_L);
+  j.Field("steady_diameter_2U_over_r_L", m.steady_diameter_rate_L);
+  j.Field("steady_yaw_rate_per_T", m.steady_r).Field("steady_r_prime", m.steady_r_prime);
+  j.Field("steady_yaw_rate_deg_s", m.steady_r_deg_s);
+  j.Field("approach_speed_u1", m.U0).Field("steady_speed_u1", m.U_steady);
+  j.Field("steady_surge_u1", m.u_steady).Field("speed_loss", m.speed_loss);
+  j.Field("drift_angle_deg", m.drift_deg).Field("max_heading_change_deg", m.max_heading_change_deg);
+  j.Field("time_scale_s", ts);
+  j.EndObject();
 }
 
-namespace {
-std::string Arr(const std::vector<double>& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + JsonNum(v[i]);
-  return s + "]";
-}
-}  // namespace
-
-std::string ToJson(const TurningMetrics& m, double ts) {
-  std::ostringstream j;
-  j << "{\"execute_T\": " << JsonNum(m.execute_T) << ", \"side\": \"" << (m.side > 0 ? "starboard" : "port")
-    << "\", \"rudder_deg\": " << JsonNum(m.rudder_deg) << ",\n    \"advance_L\": " << JsonNum(m.advance_L)
-    << ", \"transfer_L\": " << JsonNum(m.transfer_L)
-    << ", \"tactical_diameter_L\": " << JsonNum(m.tactical_diameter_L)
-    << ", \"advance_180_L\": " << JsonNum(m.advance_180_L) << ",\n    \"time_to_90_s\": " << JsonNum(m.t90_s)
-    << ", \"time_to_180_s\": " << JsonNum(m.t180_s) << ", \"time_to_90_T\": " << JsonNum(m.T90)
-    << ", \"time_to_180_T\": " << JsonNum(m.T180) << ",\n    \"steady\": " << (m.steady ? "true" : "false")
-    << ", \"steady_diameter_L\": " << JsonNum(m.steady_diameter_L)
-    << ", \"steady_diameter_2U_over_r_L\": " << JsonNum(m.steady_diameter_rate_L)
-    << ", \"steady_yaw_rate_per_T\": " << JsonNum(m.steady_r)
-    << ", \"steady_r_prime\": " << JsonNum(m.steady_r_prime)
-    << ", \"steady_yaw_rate_deg_s\": " << JsonNum(m.steady_r_deg_s)
-    << ",\n    \"approach_speed_u1\": " << JsonNum(m.U0) << ", \"steady_speed_u1\": " << JsonNum(m.U_steady)
-    << ", \"steady_surge_u1\": " << JsonNum(m.u_steady) << ", \"speed_loss\": " << JsonNum(m.speed_loss)
-    << ", \"drift_angle_deg\": " << JsonNum(m.drift_deg)
-    << ", \"max_heading_change_deg\": " << JsonNum(m.max_heading_change_deg)
-    << ", \"time_scale_s\": " << JsonNum(ts) << "}";
-  return j.str();
+void WriteJson(JsonWriter& j, const ZigzagMetrics& m) {
+  j.BeginObject();
+  j.Field("check_deg", m.check_deg).Field("execute_T", m.execute_T);
+  j.Field("side", m.side > 0 ? "starboard" : "port");
+  j.Field("first_overshoot_deg", m.first_overshoot_deg).Field("second_overshoot_deg", m.second_overshoot_deg);
+  j.Field("time_to_first_reversal_s", m.time_to_first_reversal_s);
+  j.Field("time_to_first_reversal_T", m.time_to_first_reversal_T);
+  j.Field("period_s", m.period_s).Field("period_T", m.period_T);
+  j.Field("reach_at_check_L", m.reach_at_check_L);
+  j.Key("reversal_T").Array(m.reversal_T);
+  j.Key("overshoot_deg").Array(m.overshoot_deg);
+  j.Key("overshoot_T").Array(m.overshoot_T);
+  j.Field("reversals_from", m.reversals_from_command ? "command" : "heading");
+  j.EndObject();
 }
 
-std::string ToJson(const ZigzagMetrics& m) {
-  std::ostringstream j;
-  j << "{\"check_deg\": " << JsonNum(m.check_deg) << ", \"execute_T\": " << JsonNum(m.execute_T)
-    << ", \"side\": \"" << (m.side > 0 ? "starboard" : "port")
-    << "\",\n    \"first_overshoot_deg\": " << JsonNum(m.first_overshoot_deg)
-    << ", \"second_overshoot_deg\": " << JsonNum(m.second_overshoot_deg)
-    << ", \"time_to_first_reversal_s\": " << JsonNum(m.time_to_first_reversal_s)
-    << ", \"time_to_first_reversal_T\": " << JsonNum(m.time_to_first_reversal_T)
-    << ",\n    \"period_s\": " << JsonNum(m.period_s) << ", \"period_T\": " << JsonNum(m.period_T)
-    << ", \"reach_at_check_L\": " << JsonNum(m.reach_at_check_L)
-    << ",\n    \"reversal_T\": " << Arr(m.reversal_T) << ", \"overshoot_deg\": " << Arr(m.overshoot_deg)
-    << ", \"overshoot_T\": " << Arr(m.overshoot_T) << ", \"reversals_from\": \""
-    << (m.reversals_from_command ? "command" : "heading") << "\"}";
-  return j.str();
+void WriteJson(JsonWriter& j, const PullOutMetrics& m) {
+  j.BeginObject(JsonWriter::kInline);
+  j.Field("release_T", m.release_T).Field("r_release_per_T", m.r_release);
+  j.Field("r_residual_per_T", m.r_residual).Field("r_residual_deg_s", m.r_residual_deg_s);
+  j.Field("residual_ratio", m.residual_ratio).Field("stable", m.stable);
+  j.EndObject();
 }
 
-std::string ToJson(const PullOutMetrics& m) {
-  std::ostringstream j;
-  j << "{\"release_T\": " << JsonNum(m.release_T) << ", \"r_release_per_T\": " << JsonNum(m.r_release)
-    << ", \"r_residual_per_T\": " << JsonNum(m.r_residual)
-    << ", \"r_residual_deg_s\": " << JsonNum(m.r_residual_deg_s)
-    << ", \"residual_ratio\": " << JsonNum(m.residual_ratio)
-    << ", \"stable\": " << (m.stable ? "true" : "false") << "}";
-  return j.str();
-}
-
-std::string ToJson(const SpiralMetrics& m) {
-  std::ostringstream j;
-  j << "{\"zero_first_leg_deg\": " << JsonNum(m.zero_first_leg_deg)
-    << ", \"zero_return_leg_deg\": " << JsonNum(m.zero_return_leg_deg)
-    << ", \"loop_width_deg\": " << JsonNum(m.loop_width_deg)
-    << ", \"loop_height_r_prime\": " << JsonNum(m.loop_height_r_prime)
-    << ", \"has_loop\": " << (m.has_loop ? "true" : "false") << ",\n    \"points\": [";
-  for (std::size_t i = 0; i < m.points.size(); ++i) {
-    const auto& p = m.points[i];
-    j << (i ? ",\n      " : "\n      ") << "{\"rudder_deg\": " << JsonNum(p.rudder_deg)
-      << ", \"r_per_T\": " << JsonNum(p.r) << ", \"r_prime\": " << JsonNum(p.r_prime)
-      << ", \"r_deg_s\": " << JsonNum(p.r_deg_s) << ", \"leg\": " << p.leg << "}";
+void WriteJson(JsonWriter& j, const SpiralMetrics& m) {
+  j.BeginObject();
+  j.Field("zero_first_leg_deg", m.zero_first_leg_deg).Field("zero_return_leg_deg", m.zero_return_leg_deg);
+  j.Field("loop_width_deg", m.loop_width_deg).Field("loop_height_r_prime", m.loop_height_r_prime);
+  j.Field("has_loop", m.has_loop);
+  j.Key("points").BeginArray();
+  for (const auto& p : m.points) {
+    j.BeginObject(JsonWriter::kInline);
+    j.Field("rudder_deg", p.rudder_deg).Field("r_per_T", p.r).Field("r_prime", p.r_prime);
+    j.Field("r_deg_s", p.r_deg_s).Field("leg", p.leg);
+    j.EndObject();
   }
-  j << "]}";
-  return j.str();
+  j.EndArray();
+  j.EndObject();
 }
 
-std::string ToJson(const std::vector<ImoCheck>& c) {
-  std::ostringstream j;
-  j << "{";
-  for (std::size_t i = 0; i < c.size(); ++i)
-    j << (i ? ",\n    " : "\n    ") << "\"" << c[i].id << "\": {\"criterion\": \""
-      << JsonEscape(c[i].criterion) << "\", \"limit\": " << JsonNum(c[i].limit)
-      << ", \"value\": " << JsonNum(c[i].value) << ", \"unit\": \"" << c[i].unit
-      << "\", \"pass\": " << (c[i].pass ? "true" : "false") << ", \"result\": \""
-      << (c[i].pass ? "pass" : "fail") << "\"}";
-  j << "}";
-  return j.str();
+void WriteJson(JsonWriter& j, const std::vector<ImoCheck>& c) {
+  j.BeginObject();
+  for (const auto& k : c) {
+    j.Key(k.id).BeginObject(JsonWriter::kInline);
+    j.Field("criterion", k.criterion).Field("limit", k.limit).Field("value", k.value).Field("unit", k.unit);
+    j.Field("pass", k.pass).Field("result", k.pass ? "pass" : "fail");
+    j.EndObject();
+  }
+  j.EndObject();
 }
 
 }  // namespace helmsman::manoeuvre

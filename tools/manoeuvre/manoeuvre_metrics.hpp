@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "helmsman/json.hpp"
 #include "helmsman/output.hpp"
 
 namespace helmsman::manoeuvre {
@@ -116,12 +117,12 @@ std::vector<ImoCheck> ImoTurning(const TurningMetrics& m);
 std::vector<ImoCheck> ImoZigzag10(const ZigzagMetrics& m, double L_over_V_s);  // incl. initial turning
 std::vector<ImoCheck> ImoZigzag20(const ZigzagMetrics& m);
 
-// JSON fragments (objects) for summary.json.
-std::string ToJson(const TurningMetrics& m, double time_scale_s);
-std::string ToJson(const ZigzagMetrics& m);
-std::string ToJson(const PullOutMetrics& m);
-std::string ToJson(const SpiralMetrics& m);
-std::string ToJson(const std::vector<ImoCheck>& c);
-std::string JsonNum(double v);
+// The metrics as JSON objects (summary.json "metrics" and "imo"), written into `j` where a
+// value is due.
+void WriteJson(JsonWriter& j, const TurningMetrics& m, double time_scale_s);
+void WriteJson(JsonWriter& j, const ZigzagMetrics& m);
+void WriteJson(JsonWriter& j, const PullOutMetrics& m);
+void WriteJson(JsonWriter& j, const SpiralMetrics& m);
+void WriteJson(JsonWriter& j, const std::vector<ImoCheck>& c);
 
 }  // namespace helmsman::manoeuvre

@@ -229,12 +229,10 @@ void Measure(ManoeuvreRun& out, const HullInfo& h, const MemoryRecorder& mem, do
   relative_to_trim(out.track);
   if (type == "turning_circle") {
     out.turning = Turning(out.track);
-    out.metrics_json = ToJson(out.turning, time_scale_s);
     out.imo = ImoTurning(out.turning);
   } else if (type == "zigzag_10_10" || type == "zigzag_20_20") {
     const bool ten = type == "zigzag_10_10";
     out.zigzag = Zigzag(out.track, std::isfinite(check_deg) ? check_deg : ten ? 10.0 : 20.0);
-    out.metrics_json = ToJson(out.zigzag);
     out.imo = ten ? ImoZigzag10(out.zigzag, h.L_over_V_s()) : ImoZigzag20(out.zigzag);
   } else if (type == "pull_out") {
     out.pull_out = PullOut(out.track);
@@ -244,15 +242,36 @@ void Measure(ManoeuvreRun& out, const HullInfo& h, const MemoryRecorder& mem, do
     out.pull_out_other = PullOut(o);
     const double dr = std::fabs(out.pull_out.r_residual - out.pull_out_other.r_residual);
     out.pull_out_stable = dr < 0.1 * std::fabs(out.pull_out.r_release);
-    out.metrics_json = "{\"" + side + "\": " + ToJson(out.pull_out) + ",\n    \"" +
-                       (side == "starboard" ? "port" : "starboard") + "\": " + ToJson(out.pull_out_other) +
-                       ",\n    \"residual_difference_per_T\": " + JsonNum(dr) +
-                       ", \"directionally_stable\": " + (out.pull_out_stable ? "true" : "false") + "}";
   } else if (type == "spiral") {
     out.spiral = Spiral(out.track);
-    out.metrics_json = ToJson(out.spiral);
   }
-  out.imo_json = ToJson(out.imo);
+  JsonWriter metrics;
+  WriteMetricsJson(metrics, out, side);
+  out.metrics_json = metrics.str();
+  JsonWriter imo;
+  WriteJson(imo, out.imo);
+  out.imo_json = imo.str();
+}
+
+void WriteMetricsJson(JsonWriter& j, const ManoeuvreRun& r, const std::string& side) {
+  if (r.type == "turning_circle") {
+    WriteJson(j, r.turning, r.track.time_scale_s);
+  } else if (r.type == "zigzag_10_10" || r.type == "zigzag_20_20") {
+    WriteJson(j, r.zigzag);
+  } else if (r.type == "pull_out") {
+    j.BeginObject();
+    j.Key(side);
+    WriteJson(j, r.pull_out);
+    j.Key(side == "starboard" ? "port" : "starboard");
+    WriteJson(j, r.pull_out_other);
+    j.Field("residual_difference_per_T", std::fabs(r.pull_out.r_residual - r.pull_out_other.r_residual));
+    j.Field("directionally_stable", r.pull_out_stable);
+    j.EndObject();
+  } else if (r.type == "spiral") {
+    WriteJson(j, r.spiral);
+  } else {
+    j.BeginObject().EndObject();
+  }
 }
 
 ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string& type, double dt_T,
@@ -285,39 +304,41 @@ ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string
   if (run_dir.empty()) fs::remove_all(dir);
   out.wall_s = r.wall_s;
   Measure(out, h, mem, s->time_scale_s(), side);
-  const double lv = h.L_over_V_s();
   if (!run_dir.empty()) {
-    std::ostringstream j;
-    j << "{\n  \"scenario\": \"" << JsonEscape(s->name()) << "\",\n  \"description\": \""
-      << JsonEscape(s->description()) << "\",\n  \"file\": \"" << JsonEscape(file)
-      << "\",\n  \"manoeuvre\": \"" << type << "\",\n  \"integrator\": \"" << s->integrator().scheme
-      << "\",\n  \"dt_T\": " << JsonNum(dt_T) << ",\n  \"dt_s\": " << JsonNum(dt_T * s->time_scale_s())
-      << ",\n  \"t_end_T\": " << JsonNum(r.T_end)
-      << ",\n  \"t_end_s\": " << JsonNum(r.T_end * s->time_scale_s())
-      << ",\n  \"time_scale_s\": " << JsonNum(s->time_scale_s()) << ",\n  \"steps\": " << r.steps
-      << ",\n  \"wall_time_s\": " << JsonNum(r.wall_s) << ",\n  \"reference_vessel\": \"ship\",\n"
-      << "  \"vessels\": [{\"name\": \"ship\", \"hull\": \"" << JsonEscape(h.path)
-      << "\", \"length_ft\": " << JsonNum(h.length_ft)
-      << ", \"length_L\": 1.0, \"beam_L\": " << JsonNum(h.beam_L) << ", \"actuators\": [" <<
-        [&] {
-          std::string a;
-          for (const auto& t : h.actuator_types) a += (a.empty() ? "\"" : ", \"") + JsonEscape(t) + "\"";
-          return a;
-        }()
-      << "]}],\n"
-      << "  \"approach\": {\"mode\": \"" << h.approach_mode
-      << "\", \"rudder_trim_deg\": " << JsonNum(h.approach.rudder_deg)
-      << ", \"speed_u1\": " << JsonNum(h.approach.u)
-      << ", \"speed_m_s\": " << JsonNum(h.approach.u * h.speed_kt * 1852.0 / 3600.0) << ", \"command\": \""
-      << JsonEscape(h.approach.command) << "\", \"command_value\": "
-      << (h.approach.command.empty() ? std::string("null") : JsonNum(h.approach.command_value))
-      << ", \"residual\": " << JsonNum(h.approach.residual) << "},\n"
-      << "  \"hull\": {\"name\": \"" << JsonEscape(h.name)
-      << "\", \"rudder_stops_deg\": " << JsonNum(h.stops_deg)
-      << ", \"rudder_rate_deg_s\": " << JsonNum(h.rate_deg_s) << ", \"service_speed_u1\": " << JsonNum(h.u0)
-      << ", \"length_m\": " << JsonNum(h.length_m()) << ", \"speed_m_s\": " << JsonNum(h.speed_m_s())
-      << ", \"L_over_V_s\": " << JsonNum(lv) << "},\n"
-      << "  \"metrics\": " << out.metrics_json << ",\n  \"imo\": " << out.imo_json << "\n}\n";
+    JsonWriter j;
+    j.BeginObject();
+    j.Field("scenario", s->name()).Field("description", s->description()).Field("file", file);
+    j.Field("manoeuvre", type).Field("integrator", s->integrator().scheme);
+    j.Field("dt_T", dt_T).Field("dt_s", dt_T * s->time_scale_s());
+    j.Field("t_end_T", r.T_end).Field("t_end_s", r.T_end * s->time_scale_s());
+    j.Field("time_scale_s", s->time_scale_s()).Field("steps", r.steps).Field("wall_time_s", r.wall_s);
+    j.Field("reference_vessel", "ship");
+    j.Key("vessels").BeginArray();
+    j.BeginObject(JsonWriter::kInline);
+    j.Field("name", "ship").Field("hull", h.path).Field("length_ft", h.length_ft).Field("length_L", 1.0);
+    j.Field("beam_L", h.beam_L).Key("actuators").Array(h.actuator_types);
+    j.EndObject();
+    j.EndArray();
+    j.Key("approach").BeginObject(JsonWriter::kInline);
+    j.Field("mode", h.approach_mode).Field("rudder_trim_deg", h.approach.rudder_deg);
+    j.Field("speed_u1", h.approach.u).Field("speed_m_s", h.approach.u * h.speed_kt * 1852.0 / 3600.0);
+    j.Field("command", h.approach.command).Key("command_value");
+    if (h.approach.command.empty())
+      j.Null();
+    else
+      j.Value(h.approach.command_value);
+    j.Field("residual", h.approach.residual);
+    j.EndObject();
+    j.Key("hull").BeginObject(JsonWriter::kInline);
+    j.Field("name", h.name).Field("rudder_stops_deg", h.stops_deg).Field("rudder_rate_deg_s", h.rate_deg_s);
+    j.Field("service_speed_u1", h.u0).Field("length_m", h.length_m()).Field("speed_m_s", h.speed_m_s());
+    j.Field("L_over_V_s", h.L_over_V_s());
+    j.EndObject();
+    j.Key("metrics");
+    WriteMetricsJson(j, out, side);
+    j.Key("imo");
+    WriteJson(j, out.imo);
+    j.EndObject();
     WriteFileAtomic((dir / "summary.json").string(), j.str());
   }
   generated.keep = !run_dir.empty();

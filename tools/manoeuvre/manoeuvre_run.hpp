@@ -50,7 +50,7 @@ struct ManoeuvreRun {
   std::string type;
   std::string side;  // starboard or port (turning circle and zig-zags)
   Track track;
-  std::string metrics_json, imo_json;
+  std::string metrics_json, imo_json;  // JSON documents (WriteMetricsJson, WriteJson of imo)
   std::vector<ImoCheck> imo;
   TurningMetrics turning;
   ZigzagMetrics zigzag;
@@ -72,6 +72,10 @@ ManoeuvreRun RunManoeuvre(PluginHost& host, const HullInfo& h, const std::string
 // the approach's trim rudder. check_deg: the zig-zag's heading check (NaN: 10 or 20 by type).
 void Measure(ManoeuvreRun& out, const HullInfo& h, const MemoryRecorder& mem, double time_scale_s,
              const std::string& side, double check_deg = kNaN);
+
+// The metrics of a measured run as a JSON object (summary.json "metrics"); `side` as given
+// to Measure() (the pull-out's first side).
+void WriteMetricsJson(JsonWriter& j, const ManoeuvreRun& r, const std::string& side);
 
 // The markdown report of a set of runs of one hull.
 std::string ReportMarkdown(const HullInfo& h, const std::vector<ManoeuvreRun>& runs, double dt_T,

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "helmsman/json.hpp"
 #include "helmsman/output.hpp"
 #include "helmsman/simulator.hpp"
 
@@ -19,13 +20,6 @@ std::string ReadText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream os;
   os << in.rdbuf();
-  return os.str();
-}
-
-std::string Num17(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
   return os.str();
 }
 
@@ -51,7 +45,7 @@ std::string Reason(const ConfigError& e) {
 std::vector<std::string> SetOverrides(const Spec& s, const std::vector<double>& x) {
   std::vector<std::string> sets = s.overrides;
   for (std::size_t i = 0; i < s.params.size(); ++i)
-    if (!s.params[i].tunable) sets.push_back(s.params[i].path + "=" + Num17(x[i]));
+    if (!s.params[i].tunable) sets.push_back(s.params[i].path + "=" + FormatShortest(x[i]));
   return sets;
 }
 
@@ -251,7 +245,7 @@ std::unique_ptr<Scenario> LoadAtStart(const Spec& s, PluginHost& host) {
     for (const auto& p : s.params) {
       if (p.tunable) continue;
       std::vector<std::string> one = s.overrides;
-      one.push_back(p.path + "=" + Num17(p.start));
+      one.push_back(p.path + "=" + FormatShortest(p.start));
       try {
         Scenario::Load(s.scenario_file, host, one);
       } catch (const ConfigError& e) {

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "helmsman/json.hpp"
 #include "helmsman/output.hpp"
 #include "helmsman/random.hpp"
 #include "manoeuvre_run.hpp"
@@ -39,13 +40,6 @@ struct GeneratedScenario {
 };
 
 namespace {
-
-std::string Num(double v) {
-  if (std::isnan(v)) return "nan";
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
 
 std::string ReadText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -76,12 +70,12 @@ struct Distribution {
     const boost::math::normal N(0.0, 1.0);
     switch (kind) {
       case kUniform:
-        return Num(a + u * (b - a));
+        return FormatShortest(a + u * (b - a));
       case kNormal:
-        return Num(mean + sd * boost::math::quantile(N, u));
+        return FormatShortest(mean + sd * boost::math::quantile(N, u));
       case kTruncNormal: {
         const double pa = boost::math::cdf(N, (a - mean) / sd), pb = boost::math::cdf(N, (b - mean) / sd);
-        return Num(mean + sd * boost::math::quantile(N, pa + u * (pb - pa)));
+        return FormatShortest(mean + sd * boost::math::quantile(N, pa + u * (pb - pa)));
       }
       case kChoice: {
         std::size_t k = static_cast<std::size_t>(std::floor(u * static_cast<double>(choices.size())));
@@ -207,9 +201,16 @@ void ReadBase(const ConfigNode& root, Spec& s) {
     }
     if (m.Has("propeller_speed")) b.propeller_speed = m.Number("propeller_speed");
     s.scenario_file = b.hull;
+    // the numbers with 17 significant digits, as the journals of earlier versions were
+    // fingerprinted (Journal::Fingerprint): a journal keeps resuming
+    auto g17 = [](double v) {
+      char t[40];
+      std::snprintf(t, sizeof t, "%.17g", v);
+      return std::isnan(v) ? std::string("nan") : std::string(t);
+    };
     base_text = ReadText(b.hull) + "\n" + b.type + " " + b.side + " " +
-                (b.trimmed ? "trimmed" : "zero_rudder") + " " + Num(b.dt_T) + " " + Num(b.sample_T) + " " +
-                Num(b.propeller_speed);
+                (b.trimmed ? "trimmed" : "zero_rudder") + " " + g17(b.dt_T) + " " + g17(b.sample_T) + " " +
+                g17(b.propeller_speed);
   } else {
     // an optimisation file (configs/optimize/README.md): its scenario and parameter names
     s.base = Spec::kOptimization;
@@ -584,7 +585,7 @@ CaseResult RunCase(const Spec& s, PluginHost& host, std::size_t i) {
       r.metrics.push_back(warnings);
       if (s.series.on && i < s.series.max_cases) r.series = SeriesCsv(s, cols, rows);
     }
-    for (double v : r.metrics) row << "," << Num(v);
+    for (double v : r.metrics) row << "," << FormatShortest(v);
     row << ",ok,";
     r.ok = true;
   } catch (const ConfigError&) {
@@ -749,7 +750,7 @@ void Journal::Append(const CaseResult& r) {
     fs::create_directories(sd);
     WriteFileAtomic((sd / (std::to_string(r.index) + ".csv")).string(), r.series);
   }
-  const std::string line = r.row + "," + Num(r.wall_s) + "\n";
+  const std::string line = r.row + "," + FormatShortest(r.wall_s) + "\n";
   // one write per line (O_APPEND): a kill leaves whole lines, or a last partial one that
   // ReadJournal skips. A killed process loses nothing write() has taken (the kernel holds
   // it); fdatasync, for a crash of the machine, at most once a second and at the end, so a
@@ -824,7 +825,7 @@ void WriteResultsHdf5(const std::string& dir, const Spec& s, const std::map<std:
   std::vector<std::vector<std::string>> rows;
   for (const auto& [i, r] : done) {
     rows.push_back(SplitCsv(r.row));
-    rows.back().push_back(Num(r.wall_s));
+    rows.back().push_back(FormatShortest(r.wall_s));
   }
   Hdf5File f((fs::path(dir) / "results.h5").string());
   WriteCsvColumns(f, "", names, rows);
@@ -875,7 +876,7 @@ void WriteSeries(const std::string& dir, const Spec& s, const std::map<std::size
 void WriteOutputs(const std::string& dir, const Spec& s, const std::map<std::size_t, CaseResult>& done) {
   std::ostringstream csv;
   csv << Header(s) << ",wall_s\n";
-  for (const auto& [i, r] : done) csv << r.row << "," << Num(r.wall_s) << "\n";
+  for (const auto& [i, r] : done) csv << r.row << "," << FormatShortest(r.wall_s) << "\n";
   WriteFileAtomic((fs::path(dir) / "results.csv").string(), csv.str());
   if (s.hdf5) WriteResultsHdf5(dir, s, done);
   if (s.series.on) WriteSeries(dir, s, done);
@@ -883,10 +884,14 @@ void WriteOutputs(const std::string& dir, const Spec& s, const std::map<std::siz
   const auto names = MetricNames(s);
   std::size_t failures = 0;
   for (const auto& [i, r] : done) failures += r.ok ? 0 : 1;
-  std::ostringstream j;
-  j << "{\n  \"sweep\": \"" << JsonEscape(s.name) << "\",\n  \"file\": \"" << JsonEscape(s.file)
-    << "\",\n  \"cases\": " << s.cases.size() << ",\n  \"finished\": " << done.size()
-    << ",\n  \"failures\": " << failures << ",\n  \"seed\": " << s.seed << ",\n  \"metrics\": {";
+  JsonWriter j;
+  j.BeginObject();
+  j.Field("sweep", s.name)
+      .Field("file", s.file)
+      .Field("cases", s.cases.size())
+      .Field("finished", done.size());
+  j.Field("failures", failures).Field("seed", s.seed);
+  j.Key("metrics").BeginObject();
   for (std::size_t k = 0; k < names.size(); ++k) {
     std::vector<double> v;
     for (const auto& [i, r] : done)
@@ -905,14 +910,15 @@ void WriteOutputs(const std::string& dir, const Spec& s, const std::map<std::siz
       const std::size_t hi = std::min(lo + 1, v.size() - 1);
       return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
     };
-    auto js = [](double x) { return std::isfinite(x) ? Num(x) : std::string("null"); };
-    j << (k ? ",\n" : "\n") << "    \"" << JsonEscape(names[k]) << "\": {\"count\": " << v.size()
-      << ", \"mean\": " << js(mean) << ", \"sd\": " << js(sd)
-      << ", \"min\": " << js(v.empty() ? NAN : v.front()) << ", \"max\": " << js(v.empty() ? NAN : v.back())
-      << ", \"q05\": " << js(q(0.05)) << ", \"q25\": " << js(q(0.25)) << ", \"median\": " << js(q(0.5))
-      << ", \"q75\": " << js(q(0.75)) << ", \"q95\": " << js(q(0.95)) << "}";
+    j.Key(names[k]).BeginObject(JsonWriter::kInline);
+    j.Field("count", v.size()).Field("mean", mean).Field("sd", sd);
+    j.Field("min", v.empty() ? NAN : v.front()).Field("max", v.empty() ? NAN : v.back());
+    j.Field("q05", q(0.05)).Field("q25", q(0.25)).Field("median", q(0.5)).Field("q75", q(0.75));
+    j.Field("q95", q(0.95));
+    j.EndObject();
   }
-  j << "\n  }\n}\n";
+  j.EndObject();
+  j.EndObject();
   WriteFileAtomic((fs::path(dir) / "summary.json").string(), j.str());
 }
 

@@ -16,8 +16,7 @@ set_target_properties(helmsman_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(helmsman_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/optimize
                            ${CMAKE_CURRENT_SOURCE_DIR}/fit ${CMAKE_CURRENT_SOURCE_DIR}/manoeuvre
                            ${CMAKE_CURRENT_SOURCE_DIR}/sweep ${CMAKE_CURRENT_SOURCE_DIR}/reproduce)
-target_link_libraries(helmsman_app PUBLIC helmsman_core Boost::filesystem Threads::Threads
-                      PRIVATE waves_uhrin1976_kernel)
+target_link_libraries(helmsman_app PUBLIC helmsman_core Boost::filesystem Threads::Threads)
 target_compile_definitions(helmsman_app PRIVATE HELMSMAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The names of the libraries it replaces (tests/, python/, tests/fuzz/ and tools/bench/ link them).
 foreach(part optimize fit manoeuvre sweep reproduce)

@@ -1,70 +1,51 @@
-// helmsman reproduce [--out DIR] [--source DIR] [--no-plots]: the thesis's
-// validation targets (temporary: the verb's old implementation, until it moves
-// to tools/app/reproduce.{hpp,cpp}).
-#include <boost/dll/runtime_symbol_info.hpp>
-#include <boost/filesystem.hpp>
+// helmsman reproduce [--out DIR] [--source DIR] [--no-plots]: the thesis's validation targets
+// (app/reproduce.hpp). Prints the progress on a terminal, the warnings and a summary line;
+// HELMSMAN_REPRODUCE_TIMES=1 adds each target's wall time and the stages' on stderr.
 #include <boost/program_options.hpp>
 #include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
-#include "helmsman/output.hpp"
-#include "helmsman/plugin.hpp"
-#include "reproduce.hpp"
+#include "app/option_error.hpp"
+#include "app/reproduce.hpp"
 #include "verbs.hpp"
 
 namespace po = boost::program_options;
-namespace fs = boost::filesystem;
 using namespace helmsman;
 
-namespace {
-
-// The repository (configs/, tools/plot): --source, else the source tree this
-// binary was built from, else <prefix>/share/helmsman.
-std::string SourceDir(const std::string &given) {
-  if (!given.empty())
-    return given;
-  if (fs::exists(fs::path(HELMSMAN_SOURCE_DIR) / "configs"))
-    return HELMSMAN_SOURCE_DIR;
-  auto exe = boost::dll::program_location();
-  auto share = exe.parent_path().parent_path() / "share" / "helmsman";
-  if (fs::exists(share / "configs"))
-    return share.string();
-  throw UsageError("cannot find the Helmsman configs; pass --source DIR");
-}
-
-} // namespace
-
-int CliReproduce(const std::vector<std::string> &args, const CliContext &cli) {
-  po::options_description od("reproduce");
-  std::string out = "out/reproduce", source;
+int CliReproduce(const std::vector<std::string>& args, const CliContext& cli) {
+  app::ReproduceOptions o;
   bool no_plots = false;
-  od.add_options()("out", po::value(&out))("source", po::value(&source))(
-      "no-plots", po::bool_switch(&no_plots));
+  po::options_description od("reproduce");
+  od.add_options()("out", po::value(&o.out))("source", po::value(&o.source))("no-plots",
+                                                                             po::bool_switch(&no_plots));
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(od).run(), vm);
   po::notify(vm);
-  source = SourceDir(source);
-  PluginHost &host = CliHost(cli);
-  OutputDir dir(out);
-  dir.Create();
-  reproduce::Context ctx(host, source, out);
-  // Targets on every hardware thread, figures plotted meanwhile
-  // (tools/reproduce).
-  const bool quiet = cli.quiet;
-  auto rows =
-      reproduce::WriteReport(ctx, !no_plots, [&](const std::string &id) {
-        if (!quiet && isatty(2))
-          std::cerr << "\rreproduce: " << id << "   " << std::flush;
-      });
-  if (!quiet && isatty(2))
-    std::cerr << "\r" << std::string(40, ' ') << "\r";
-  int pass = 0, dev = 0, ny = 0;
-  for (const auto &r : rows)
-    (r.status == "pass" ? pass : r.status == "deviates" ? dev : ny)++;
-  std::cout << "reproduce: " << pass << " pass, " << dev << " deviate, " << ny
-            << " not yet, of " << rows.size() << " targets; wrote " << out
-            << "/reproduction.csv and " << out << "/reproduction.md\n";
-  dir.Keep();
+  o.plots = !no_plots;
+  const bool show = !cli.quiet && isatty(2);
+  const bool times = std::getenv("HELMSMAN_REPRODUCE_TIMES") != nullptr;
+  o.progress = [&](const app::ReproduceProgress& p) {
+    if (p.kind == app::ReproduceProgress::kTargetStarted && show)
+      std::cerr << "\rreproduce: " << p.what << "   " << std::flush;
+    else if (p.kind == app::ReproduceProgress::kTargetDone && times)
+      std::fprintf(stderr, "reproduce: %s %.3f s\n", p.what.c_str(), p.seconds);
+    else if (p.kind == app::ReproduceProgress::kStageDone && times)
+      std::fprintf(stderr, "reproduce: %s done at %.2f s\n", p.what.c_str(), p.seconds);
+  };
+  PluginHost& host = CliHost(cli);
+  app::ReproduceResult r;
+  try {
+    r = app::Reproduce(o, host);
+  } catch (const app::OptionError& e) {
+    throw UsageError(e.what());
+  }
+  if (show) std::cerr << "\r" << std::string(40, ' ') << "\r";
+  for (const auto& w : r.warnings) std::cerr << "helmsman reproduce: warning: " << w << "\n";
+  std::cout << "reproduce: " << r.pass << " pass, " << r.deviate << " deviate, " << r.not_yet
+            << " not yet, of " << r.rows.size() << " targets; wrote " << o.out << "/reproduction.csv and "
+            << o.out << "/reproduction.md\n";
   return 0;
 }

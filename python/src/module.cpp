@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/plugins.hpp"
 #include "helmsman/errors.hpp"
 #include "helmsman/output.hpp"
 #include "helmsman/plugin.hpp"
@@ -293,19 +294,19 @@ std::unique_ptr<LoadedScenario> Load(const std::string& path, const std::vector<
 py::list Plugins(const std::vector<std::string>& plugin_dirs) {
   EnsurePlugins(plugin_dirs);
   Host& h = TheHost();
-  std::vector<Registry::Entry> entries;
+  app::PluginsResult r;
   {
     py::gil_scoped_release nogil;
     std::shared_lock<std::shared_mutex> lock(h.mutex);
-    entries = h.host.registry().entries();
+    r = app::Plugins({}, h.host);  // as `helmsman plugins`
   }
   py::list out;
-  for (const auto& e : entries) {
+  for (const auto& t : r.types) {
     py::dict d;
-    d["interface"] = e.interface_name;
-    d["type"] = e.type_name;
-    d["library"] = e.library;
-    d["summary"] = e.summary;
+    d["interface"] = t.interface_name;
+    d["type"] = t.type_name;
+    d["library"] = t.library;
+    d["summary"] = t.summary;
     out.append(d);
   }
   return out;

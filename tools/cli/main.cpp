@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "app/host.hpp"
+#include "app/option_error.hpp"
 #include "helmsman/errors.hpp"
 #include "helmsman/output.hpp"
 #include "verbs.hpp"
@@ -51,6 +52,9 @@ int main(int argc, char** argv) {
     }
     throw UsageError("unknown command '" + cmd + "'; commands: " + names);
   } catch (const UsageError& e) {
+    std::cerr << "helmsman: " << e.what() << "\n" << Usage();
+    return 2;
+  } catch (const app::OptionError& e) {  // an option the library found wrong for its input
     std::cerr << "helmsman: " << e.what() << "\n" << Usage();
     return 2;
   } catch (const boost::program_options::error& e) {

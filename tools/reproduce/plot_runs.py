@@ -22,7 +22,7 @@ PLOT_LIB = os.path.join(os.path.dirname(HERE), "plot_lib")
 sys.path.insert(0, PLOT_LIB)
 
 
-# The figures reproduction.md shows of each run (tools/reproduce/reproduce.cpp, WriteReport);
+# The figures reproduction.md shows of each run (tools/reproduce/writers.cpp, WriteReport);
 # tools/plot also draws interaction.png, which the report does not use.
 REPORT_FIGURES = ("geographic.png", "relative_track.png", "separation.png", "yaw.png", "rudder.png", "speed.png")
 EVERY_S = 60.0  # tools/plot's default interval between hull outlines

@@ -1,4 +1,4 @@
-# helmsman fit: least-squares polynomial fits (tools/fit, tools/fit_cmd.cpp).
+# helmsman fit: least-squares polynomial fits (tools/fit, tools/app/fit.cpp, tools/cli/fit.cpp).
 #   V34  Table III-5 coefficients and sums of squares, orders 1-5
 #   V35  the "average error" of seed line 1460
 #   polynomial recovery, interaction fit on SLOPES columns, CLI outputs and CSV errors

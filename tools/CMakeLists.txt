@@ -5,10 +5,9 @@
 # tools/manoeuvre/README.md), sweeps and Monte Carlo campaigns (sweep/, tools/sweep/README.md)
 # and the reproduction of the thesis's validation targets (reproduce/). It is used by the
 # CLI below, by python/ and by tests/. Every .cpp of these folders belongs to it (the glob is
-# checked at each build); a verb's *_cmd.cpp is CLI code of a verb not yet moved to tools/app.
+# checked at each build).
 file(GLOB HELMSMAN_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp optimize/*.cpp fit/*.cpp manoeuvre/*.cpp sweep/*.cpp
      reproduce/*.cpp)
-list(FILTER HELMSMAN_APP_SOURCES EXCLUDE REGEX "_cmd\\.cpp$")
 add_library(helmsman_app STATIC ${HELMSMAN_APP_SOURCES})
 set_target_properties(helmsman_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Headers are included as "app/run.hpp"; the parts' own folders stay on the path for the
@@ -23,9 +22,8 @@ foreach(part optimize fit manoeuvre sweep reproduce)
   add_library(helmsman_${part} ALIAS helmsman_app)
 endforeach()
 
-# The CLI build/bin/helmsman: tools/cli (main.cpp, the verb table verbs.cpp, one file per
-# verb), and the *_cmd.cpp of the verbs not yet moved to tools/app.
-file(GLOB HELMSMAN_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp *_cmd.cpp manoeuvre/*_cmd.cpp helmsman.cpp)
+# The CLI build/bin/helmsman: tools/cli (main.cpp, the verb table verbs.cpp, one file per verb).
+file(GLOB HELMSMAN_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(helmsman ${HELMSMAN_CLI_SOURCES})
 target_link_libraries(helmsman PRIVATE helmsman_app helmsman_core Boost::program_options)
 target_compile_definitions(helmsman PRIVATE HELMSMAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -36,7 +36,7 @@ inline std::string SourceDir() { return HELMSMAN_SOURCE_DIR; }
 inline std::string PluginDir() { return HELMSMAN_PLUGIN_DIR; }
 
 // The plugin host with every plugin of the build loaded; created once and never destroyed,
-// as in the CLI (tools/helmsman.cpp ProcessHost): the libraries stay mapped until exit.
+// as in the CLI (app::ProcessHost, tools/app/host.hpp): the libraries stay mapped until exit.
 helmsman::PluginHost& Host();
 
 // Runs f(); the errors a user is shown for bad input are expected outcomes and end here.

@@ -1,4 +1,4 @@
-// The helmsman CLI (tools/helmsman.cpp), run as a separate process: outputs, exit codes and
+// The helmsman CLI (tools/cli), run as a separate process: outputs, exit codes and
 // the guarantee that a failed run or check writes nothing.
 #include <gtest/gtest.h>
 

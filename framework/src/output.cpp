@@ -373,5 +373,4 @@ std::vector<double> MemoryRecorder::Column(const std::string& name) const {
   throw InternalError("no recorded column '" + name + "'");
 }
 
-
 }  // namespace helmsman

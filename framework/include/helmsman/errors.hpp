@@ -1,5 +1,5 @@
 // Exceptions of the Helmsman framework. Every tool's main() maps them to a message
-// and an exit code (see tools/helmsman.cpp); code never logs-and-returns.
+// and an exit code (see tools/cli/main.cpp); code never logs-and-returns.
 //
 // Each class has its destructor defined in libhelmsman (src/errors.cpp): that makes the
 // library the one home of their vtables and type_info. A plugin (built with hidden

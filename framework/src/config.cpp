@@ -465,7 +465,7 @@ std::string ReadInputFile(const std::string& path, const std::string& kind, std:
   return text;
 }
 
-void CheckYamlText(const std::string& text, const std::string& name) {
+void CheckUtf8Text(const std::string& text, const std::string& name) {
   const std::size_t bad = FirstInvalidUtf8(text);
   if (bad != std::string::npos) {
     // line and column (in characters) of the byte, 1-based
@@ -483,6 +483,10 @@ void CheckYamlText(const std::string& text, const std::string& name) {
     throw ConfigError(name + ":" + std::to_string(line) + ":" + std::to_string(col) +
                       ": error: invalid UTF-8 (byte " + hex + "); save the file as UTF-8 text");
   }
+}
+
+void CheckYamlText(const std::string& text, const std::string& name) {
+  CheckUtf8Text(text, name);
   try {
     CheckYamlStructure(text);
   } catch (const YamlProblem& p) {

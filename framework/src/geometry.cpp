@@ -223,6 +223,9 @@ HullGeometry LoadHullGeometry(const std::string& path) {
   // A regular file of at most InputLimits::kXmlBytes (a FIFO or device is refused unopened).
   const std::string xml =
       ReadInputFile(path, "URDF file", InputLimits::kXmlBytes, "check the hull's 'geometry:' path");
+  // UTF-8 only: TinyXML 2.6.2 takes a lead byte's length on trust, so a sequence cut short by
+  // the end of the text makes it read past the end (found by tests/fuzz/fuzz_urdf).
+  CheckUtf8Text(xml, path);
   CheckXmlText(path, xml);
 
   // 1. The XML itself, with TinyXML (positions; a tab counts as one column).

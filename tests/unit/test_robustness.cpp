@@ -351,6 +351,20 @@ TEST(Robustness, UnquotedUrdfAttribute) {
                 "name=\"...\" (XML attribute values are quoted)");
 }
 
+TEST(Robustness, InvalidUtf8Urdf) {
+  // A UTF-8 lead byte as the file's last byte made TinyXML read past the end of the text
+  // (ASan, tests/fuzz/regressions/urdf/utf8_lead_byte_at_end.urdf): now refused first.
+  TempDir d;
+  const std::string urdf = d / "cut.urdf";
+  const std::string u = ReadFile(SourcePath("hulls/mariner/mariner.urdf"));
+  ASSERT_EQ(u.back(), '\n');
+  WriteFile(urdf, u + "\xD0");
+  const auto lines = std::count(u.begin(), u.end(), '\n');  // the byte is alone on the next line
+  EXPECT_EQ(Message(Isolated([&] { helmsman::LoadHullGeometry(urdf); })),
+            "ConfigError: " + urdf + ":" + std::to_string(lines + 1) +
+                ":1: error: invalid UTF-8 (byte 0xD0); save the file as UTF-8 text");
+}
+
 // --- 7. absurd step counts ------------------------------------------------------------
 
 TEST(Robustness, AbsurdStepCount) {

@@ -47,6 +47,11 @@ const char* FileTypeName(unsigned st_mode);
 std::string ReadInputFile(const std::string& path, const std::string& kind, std::uintmax_t max_bytes,
                           const std::string& missing_hint);
 
+// Checks that text is well-formed UTF-8 (no overlong forms, surrogates or code points above
+// U+10FFFF, no sequence cut short). Throws ConfigError "name:line:col: error: invalid UTF-8
+// (byte 0xNN); save the file as UTF-8 text", the column counted in characters.
+void CheckUtf8Text(const std::string& text, const std::string& name);
+
 // Checks YAML text before it is turned into a tree: UTF-8 only, one document, at most
 // InputLimits::kNestingDepth levels, no alias inside the node it refers to (a cycle), at most
 // InputLimits::kYamlNodes nodes with every alias expanded. Throws ConfigError

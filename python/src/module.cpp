@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "app/plugins.hpp"
+#include "app/sweep.hpp"
 #include "helmsman/errors.hpp"
 #include "helmsman/output.hpp"
 #include "helmsman/plugin.hpp"
@@ -31,7 +32,6 @@
 #include "helmsman/simulator.hpp"
 #include "manoeuvre_run.hpp"
 #include "optimize.hpp"
-#include "sweep.hpp"
 
 // Set by python/CMakeLists.txt.
 #ifndef HELMSMAN_PY_BUILD_MODULE_DIR
@@ -454,47 +454,39 @@ py::dict Optimize(const std::string& path, int threads, const std::vector<std::s
   return out;
 }
 
-// helmsman sweep SWEEP.yaml --out DIR --threads N: the library of tools/sweep (LoadSpec,
-// Validate, the journal, RunPool, WriteOutputs), writing DIR/results.csv and DIR/summary.json
-// as the CLI does (and resuming from DIR/journal as it does). The pool runs on its own
-// thread while this one looks at Python's signals every 0.1 s: Ctrl-C stops the sweep after
-// the running cases (their rows are in the journal) and raises KeyboardInterrupt.
+// helmsman sweep SWEEP.yaml --out DIR --threads N: app::Sweep (tools/app/sweep.hpp), the
+// same function as the CLI's, writing DIR/results.csv and DIR/summary.json (and resuming from
+// DIR/journal). It runs on its own thread while this one looks at Python's signals every
+// 0.1 s: Ctrl-C stops the sweep after the running cases (their rows are in the journal) and
+// raises KeyboardInterrupt.
 // Returns {"name", "file", "out", "cases", "finished", "failed", "resumed"}.
 py::dict Sweep(const std::string& path, const std::string& out, int threads,
                const std::vector<std::string>& plugin_dirs) {
   EnsurePlugins(plugin_dirs);
   static std::atomic<int> calls{0};
-  const std::string writer = "python-" + std::to_string(::getpid()) + "-" + std::to_string(calls++);
-  std::string name;
-  std::size_t cases = 0, finished = 0, failed = 0, resumed = 0;
+  app::SweepOptions o;
+  o.file = path;
+  o.out = out;
+  o.threads = threads;
+  o.writer = "python-" + std::to_string(::getpid()) + "-" + std::to_string(calls++);
+  std::atomic<bool> stop{false}, running{true};
+  o.stop = [&]() { return stop.load(); };
   bool interrupted = false;
+  app::SweepResult r;
   {
     py::gil_scoped_release nogil;
     Host& h = TheHost();
     std::unique_lock<std::shared_mutex> lock(h.mutex);  // cases load scenarios
-    const sweep::Spec spec = sweep::LoadSpec(path);
-    sweep::Validate(spec, h.host);
-    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    sweep::Journal journal(out, spec, writer);
-    const auto done0 = sweep::ReadJournal(out, spec);
-    std::vector<std::size_t> pending;
-    for (std::size_t i = 0; i < spec.cases.size(); ++i)
-      if (!done0.count(i)) pending.push_back(i);
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> stop{false};
     std::exception_ptr error;
-    std::thread pool([&]() {
+    std::thread worker([&]() {
       try {
-        sweep::RunPool(
-            spec, h.host, pending, threads, [&]() { return next.fetch_add(1); },
-            [&]() { return stop.load(); },
-            [&](const sweep::CaseResult& r, std::size_t) { journal.Append(r); });
+        r = app::Sweep(o, h.host);
       } catch (...) {
         error = std::current_exception();
       }
-      stop = true;
+      running = false;
     });
-    while (!stop.load()) {
+    while (running.load()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       py::gil_scoped_acquire gil;
       if (!interrupted && PyErr_CheckSignals() != 0) {
@@ -502,25 +494,18 @@ py::dict Sweep(const std::string& path, const std::string& out, int threads,
         stop = true;
       }
     }
-    pool.join();
+    worker.join();
     if (error && !interrupted) std::rethrow_exception(error);
-    const auto done = sweep::ReadJournal(out, spec);
-    if (!interrupted) sweep::WriteOutputs(out, spec, done);
-    name = spec.name;
-    cases = spec.cases.size();
-    finished = done.size();
-    resumed = done0.size();
-    for (const auto& [i, r] : done) failed += r.ok ? 0 : 1;
   }
   if (interrupted) throw py::error_already_set();
   py::dict d;
-  d["name"] = name;
+  d["name"] = r.name;
   d["file"] = path;
   d["out"] = out;
-  d["cases"] = cases;
-  d["finished"] = finished;
-  d["failed"] = failed;
-  d["resumed"] = resumed;
+  d["cases"] = r.cases;
+  d["finished"] = r.finished;
+  d["failed"] = r.failed;
+  d["resumed"] = r.already_done;
   return d;
 }
 

@@ -107,6 +107,14 @@ if(HELMSMAN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# The benchmarks (tools/bench/README.md; tools/bench/run runs them and prints the table).
+# Their sources are in tests/bench, not under tools/: their hand-written reference loops
+# call plugins' physics kernels, and nothing under tools/ includes a plugin's header.
+if(HELMSMAN_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests/bench)
+endif()
+
 # The warning flags on every target defined above (the framework, the tools, the plugins
 # and the tests of this tree).
 helmsman_apply_warnings(${CMAKE_SOURCE_DIR})

@@ -17,7 +17,7 @@ target_include_directories(helmsman_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMA
                            ${CMAKE_CURRENT_SOURCE_DIR}/sweep ${CMAKE_CURRENT_SOURCE_DIR}/reproduce)
 target_link_libraries(helmsman_app PUBLIC helmsman_core Boost::filesystem Threads::Threads)
 target_compile_definitions(helmsman_app PRIVATE HELMSMAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-# The names of the libraries it replaces (tests/, python/, tests/fuzz/ and tools/bench/ link them).
+# The names of the libraries it replaces (tests/, python/, tests/fuzz/ and tests/bench/ link them).
 foreach(part optimize fit manoeuvre sweep reproduce)
   add_library(helmsman_${part} ALIAS helmsman_app)
 endforeach()
@@ -46,7 +46,3 @@ else()
   message(STATUS "helmsman sweep: no MPI found (threads only); install libboost-mpi-dev openmpi-bin")
 endif()
 
-if(HELMSMAN_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  find_package(benchmark REQUIRED)
-  add_subdirectory(bench)
-endif()

@@ -1,5 +1,5 @@
-# tools/bench: the benchmarks (README.md beside this file; tools/bench/run runs them all).
-# find_package(benchmark) is done by tools/CMakeLists.txt before add_subdirectory(bench).
+# The benchmarks (tools/bench/README.md; tools/bench/run runs them all). Added by the
+# top-level CMakeLists.txt, after find_package(benchmark), when HELMSMAN_BUILD_BENCHMARKS.
 
 # bench_rk4: integration steps per second through the plugin path (PluginHost + Scenario +
 # Simulate) against hand-written loops of the same equations: the linear Mariner with its
@@ -43,6 +43,6 @@ set_target_properties(bench_optimize PROPERTIES
 # targets), as ctest -L bench_smoke. The full suite with its table: tools/bench/run.
 if(HELMSMAN_BUILD_TESTS)
   add_test(NAME bench_smoke
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run --smoke --build ${CMAKE_BINARY_DIR})
+           COMMAND ${CMAKE_SOURCE_DIR}/tools/bench/run --smoke --build ${CMAKE_BINARY_DIR})
   set_tests_properties(bench_smoke PROPERTIES LABELS bench_smoke TIMEOUT 600)
 endif()

@@ -367,11 +367,6 @@ struct ScenarioLoader {
       event_nodes.push_back(en);
       s.events_.push_back(std::move(slot));
     }
-    if (root.Has("collision_warning"))
-      root.Child("collision_warning")
-          .Fail("'collision_warning' is now a monitor plugin",
-                "write monitors: [{type: collision_warning, ady_L: ..., adx_L: ...}] "
-                "(plugins/monitor_collision)");
     // monitors: per-step checks that record events
     for (const auto& mn : root.OptionalChild("monitors").Items()) {
       MonitorSlot slot;

@@ -34,7 +34,7 @@ TEST(ConfigErrors, AllUnknownKeysReportedAtOnceInFileOrder) {
   EXPECT_EQ(LoadError(f),
             f +
                 ":3:1: error: (top level): key 'descripton' is not a parameter; did you mean 'description'? "
-                "known keys: collision_warning, description, events, "
+                "known keys: description, events, "
                 "guidance, interactions, monitors, plugins, scenario, time, vessels\n" +
                 f +
                 ":7:3: error: time: key 'record_evry' is not a parameter; did you mean 'record_every'? known "
@@ -676,12 +676,14 @@ TEST(ChannelErrors, TwoWritersOfOneSignal) {
   EXPECT_EQ(L.signal_writer[L.SignalIndex("rudder_rad")], "actuator 'rudder_servo' (rudder_servo)");
 }
 
-// (5) The built-in collision warning moved to the Monitor plugin collision_warning.
+// (5) The built-in collision warning moved to the Monitor plugin collision_warning. The core
+// names no thesis component, so the old top-level key is an unknown key like any other; the
+// error lists `monitors`, and plugins/monitor_collision/README.md says what to write.
 TEST(ChannelErrors, OldCollisionWarningKeyPointsAtMonitors) {
   const std::string f = DataPath("bad_channel_collision_warning_key.yaml");
   EXPECT_EQ(LoadError(f),
-            f + ":7:20: error: collision_warning: 'collision_warning' is now a monitor plugin; write "
-                "monitors: [{type: collision_warning, ady_L: ..., adx_L: ...}] (plugins/monitor_collision)");
+            f + ":7:1: error: (top level): key 'collision_warning' is not a parameter; known keys: "
+                "description, events, guidance, interactions, monitors, plugins, scenario, time, vessels");
   // What the message says to write loads, with the monitor and its parameters; without the
   // key there is no monitor (the warning is no longer on by default).
   std::string text = ReadFile(f);

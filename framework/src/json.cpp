@@ -118,56 +118,20 @@ JsonWriter& JsonWriter::EndArray() {
   return *this;
 }
 
-JsonWriter& JsonWriter::Value(double v) {
+JsonWriter& JsonWriter::Emit(std::string_view text) {
   BeforeValue();
-  out_ += std::isfinite(v) ? FormatShortest(v) : "null";
-  if (stack_.empty()) done_ = true;
+  out_ += text;
+  if (stack_.empty()) done_ = true;  // a top-level scalar is the whole document
   return *this;
 }
 
-JsonWriter& JsonWriter::Integer(long long v) {
-  BeforeValue();
-  out_ += std::to_string(v);
-  if (stack_.empty()) done_ = true;
-  return *this;
-}
-
-JsonWriter& JsonWriter::Unsigned(unsigned long long v) {
-  BeforeValue();
-  out_ += std::to_string(v);
-  if (stack_.empty()) done_ = true;
-  return *this;
-}
-
-JsonWriter& JsonWriter::Value(bool v) {
-  BeforeValue();
-  out_ += v ? "true" : "false";
-  if (stack_.empty()) done_ = true;
-  return *this;
-}
-
-JsonWriter& JsonWriter::Value(std::string_view v) {
-  BeforeValue();
-  out_ += '"';
-  out_ += JsonEscape(v);
-  out_ += '"';
-  if (stack_.empty()) done_ = true;
-  return *this;
-}
-
-JsonWriter& JsonWriter::Null() {
-  BeforeValue();
-  out_ += "null";
-  if (stack_.empty()) done_ = true;
-  return *this;
-}
-
-JsonWriter& JsonWriter::Raw(std::string_view json) {
-  BeforeValue();
-  out_ += json;
-  if (stack_.empty()) done_ = true;
-  return *this;
-}
+JsonWriter& JsonWriter::Value(double v) { return Emit(std::isfinite(v) ? FormatShortest(v) : "null"); }
+JsonWriter& JsonWriter::Integer(long long v) { return Emit(std::to_string(v)); }
+JsonWriter& JsonWriter::Unsigned(unsigned long long v) { return Emit(std::to_string(v)); }
+JsonWriter& JsonWriter::Value(bool v) { return Emit(v ? "true" : "false"); }
+JsonWriter& JsonWriter::Value(std::string_view v) { return Emit("\"" + JsonEscape(v) + "\""); }
+JsonWriter& JsonWriter::Null() { return Emit("null"); }
+JsonWriter& JsonWriter::Raw(std::string_view json) { return Emit(json); }
 
 std::string JsonWriter::str() const {
   if (!stack_.empty() || have_key_ || !done_) throw InternalError("JsonWriter: the document is not complete");

@@ -92,6 +92,7 @@ class JsonWriter {
     bool inline_;
     bool empty = true;
   };
+  JsonWriter& Emit(std::string_view text);  // a value's text, after BeforeValue()
   JsonWriter& Integer(long long v);
   JsonWriter& Unsigned(unsigned long long v);
   void Separator();    // the comma, newline and indentation before an element or a key

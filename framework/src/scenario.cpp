@@ -706,18 +706,21 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
     const ForceModel* model;
     RunMemory* memory;
   };
+  // Raw pointers and counts, taken once: the loops below then load no vector's begin and end.
   struct Ves {
     const Hull* hull;
     std::size_t x;  // offset of the hull states
     std::size_t hull_states;
-    const VesselSignals* defaults;
-    const std::vector<std::size_t>* written;  // the signals some component writes
+    const double* defaults;      // the signal defaults
+    const std::size_t* written;  // the signals some component writes
+    std::size_t n_written;
     VesselSignals* s;
     Kinematics* k;
     Kinematics* k_before_forces;
     const Commands* held;
     Commands* cmd;
-    std::size_t a0, a1, f0, f1;    // its ranges in acts and forces
+    const Act *a0, *a1;            // its actuators
+    const Force *f0, *f1;          // its force models
     bool scaled;                   // the hull's own L and T differ from the scenario's
     double pos_scale, rate_scale;  // time_ratio * length_ratio, time_ratio * 1.0
   };
@@ -742,6 +745,8 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   // The held commands into cmd.
   HELMSMAN_HOT_INLINE void CopyHeld() const {
     for (const Ves& v : ves) {
+      // The vectors' storage is read here, per evaluation: a component that assigns a whole
+      // vector (commands.v = ...) may have replaced it.
       const std::size_t nc = v.held->v.size();
       const double* h = v.held->v.data();
       double* c = v.cmd->v.data();
@@ -754,22 +759,17 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   }
   // The same for one vessel (its actuators see only its own commands and kinematics).
   HELMSMAN_HOT_INLINE void VesselActuatorPass(const Ves& v, double Tn, const double* X) const {
-    const Act* a_ = acts.data();
     VesselSignals& s = *v.s;
     s.X = s.Y = s.N = s.K = 0;
     // Every evaluation starts from the defaults. Only a signal with a writer can differ
     // from its default (components write the signals they declare), so only those are reset.
-    const double* def = v.defaults->v.data();
-    double* sv = s.v.data();
-    for (std::size_t k : *v.written) sv[k] = def[k];
+    double* sig = s.v.data();
+    for (std::size_t k = 0; k < v.n_written; ++k) sig[v.written[k]] = v.defaults[v.written[k]];
     const double* hx = X + v.x;
     Kinematics& k = *v.k;
     k = Kinematics{hx[0], hx[1], hx[2], hx[3], hx[4], hx[5]};
     const Commands& c = *v.cmd;
-    for (std::size_t a = v.a0; a < v.a1; ++a) {
-      const ActuatorIO io{Tn, X + a_[a].x, a_[a].memory, c, k};
-      a_[a].model->Outputs(io, s);
-    }
+    for (const Act* a = v.a0; a != v.a1; ++a) a->model->Outputs(ActuatorIO{Tn, X + a->x, a->memory, c, k}, s);
     // Stored as a whole (not k.u alone), so that the next whole-struct read of it is not
     // held up by a partial store.
     const double u = v.hull->EffectiveSpeed(hx, s);
@@ -778,7 +778,6 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   // Force models (with the effective speed after them), then interaction forces.
   HELMSMAN_HOT_INLINE void ForcesAndInteractions(double Tn, const double* X) const {
     if (any_forces) {
-      const Force* fs = forces.data();
       for (const Ves& v : ves) {
         // A vessel without force models keeps the effective speed of the actuator pass
         // (nothing changed its signals since), and has no use for kin_before_forces.
@@ -786,7 +785,7 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
         Kinematics& k = *v.k;
         *v.k_before_forces = k;
         VesselSignals& s = *v.s;
-        for (std::size_t f = v.f0; f < v.f1; ++f) fs[f].model->Apply(Tn, k, fs[f].memory, s);
+        for (const Force* f = v.f0; f != v.f1; ++f) f->model->Apply(Tn, k, f->memory, s);
         const double u = v.hull->EffectiveSpeed(X + v.x, s);
         k = Kinematics{k.x, k.y, k.psi, u, k.v, k.r};
       }
@@ -804,7 +803,6 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   }
   // Hull and actuator derivatives from the current outputs.
   HELMSMAN_HOT_INLINE void StateDerivatives(double Tn, const double* X, double* D) const {
-    const Act* a_ = acts.data();
     for (const Ves& v : ves) {
       double* hd = D + v.x;
       v.hull->Derivatives(Tn, X + v.x, *v.s, hd);
@@ -815,10 +813,8 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
       }
       const Commands& c = *v.cmd;
       const Kinematics& k = *v.k;
-      for (std::size_t a = v.a0; a < v.a1; ++a) {
-        const ActuatorIO io{Tn, X + a_[a].x, a_[a].memory, c, k};
-        a_[a].model->Derivatives(io, *v.s, D + a_[a].x);
-      }
+      for (const Act* a = v.a0; a != v.a1; ++a)
+        a->model->Derivatives(ActuatorIO{Tn, X + a->x, a->memory, c, k}, *v.s, D + a->x);
     }
   }
 };
@@ -889,30 +885,37 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s), plan_(new Plan) {
     world_.commands.push_back(&cmd[i]);
     world_.signals.push_back(&signals[i]);
   }
-  // The plan: pointers into the vectors above, which are never resized after this.
+  // The plan: pointers into the vectors above, which are never resized after this. The
+  // actuator and force lists are complete before any vessel points into them.
   Plan& p = *plan_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vessel& v = s.vessels()[i];
+    for (std::size_t a = 0; a < v.actuators.size(); ++a)
+      p.acts.push_back(
+          {v.actuators[a].model.get(), v.actuators[a].states.offset, actuator_memory[i][a].get()});
+    for (std::size_t f = 0; f < v.forces.size(); ++f)
+      p.forces.push_back({v.forces[f].model.get(), force_memory[i][f].get()});
+  }
+  const Plan::Act* act = p.acts.data();
+  const Plan::Force* force = p.forces.data();
   for (std::size_t i = 0; i < n; ++i) {
     const Vessel& v = s.vessels()[i];
     Plan::Ves pv{};
     pv.hull = v.hull.get();
     pv.x = v.hull_states.offset;
     pv.hull_states = v.hull_states.specs.size();
-    pv.defaults = &v.signal_defaults;
-    pv.written = &v.recorded_signals;
+    pv.defaults = v.signal_defaults.v.data();
+    pv.written = v.recorded_signals.data();
+    pv.n_written = v.recorded_signals.size();
     pv.s = &signals[i];
     pv.k = &kin[i];
     pv.k_before_forces = &kin_before_forces[i];
     pv.held = &held[i];
     pv.cmd = &cmd[i];
-    pv.a0 = p.acts.size();
-    for (std::size_t a = 0; a < v.actuators.size(); ++a)
-      p.acts.push_back(
-          {v.actuators[a].model.get(), v.actuators[a].states.offset, actuator_memory[i][a].get()});
-    pv.a1 = p.acts.size();
-    pv.f0 = p.forces.size();
-    for (std::size_t f = 0; f < v.forces.size(); ++f)
-      p.forces.push_back({v.forces[f].model.get(), force_memory[i][f].get()});
-    pv.f1 = p.forces.size();
+    pv.a0 = act;
+    pv.a1 = act += v.actuators.size();
+    pv.f0 = force;
+    pv.f1 = force += v.forces.size();
     pv.scaled = v.time_ratio != 1.0 || v.length_ratio != 1.0;
     pv.pos_scale = v.time_ratio * v.length_ratio;
     pv.rate_scale = v.time_ratio * 1.0;

@@ -38,27 +38,29 @@ struct StepWork {
   }
 };
 
-// Classical fourth-order Runge-Kutta, with exactly the operations of Boost.odeint's
-// runge_kutta4 (explicit_generic_rk with its Butcher tableau: every stage state is
-// 1*x + (a_j*dt)*k_j summed left to right, zero coefficients included, stage times
-// t + c_i*dt), so results are bitwise those of odeint.
+// Classical fourth-order Runge-Kutta with the operations of Boost.odeint's runge_kutta4
+// (explicit_generic_rk with its Butcher tableau: every stage state is x + (a_j*dt)*k_j
+// summed left to right, stage times t + c_i*dt), so results are those of odeint. odeint
+// also multiplies x by 1 and adds the zero coefficients' products (0*dt)*k_j; neither can
+// change a finite non-zero sum (x*1 == x; s + (+-0) == s for s != 0), so they are left
+// out: the results are bitwise odeint's except possibly for the sign of a zero.
 template <class F>
 HELMSMAN_SCALAR_LOOPS void StepRk4(F& f, double T, double h, std::vector<double>& x, StepWork& w) {
   const std::size_t n = x.size();
   w.Size(n);
   const double *k1 = w.k1.data(), *k2 = w.k2.data(), *k3 = w.k3.data(), *k4 = w.k4.data();
   double* t = w.t.data();
-  const double a_half = (1.0 / 2.0) * h, a_zero = 0.0 * h, a_one = 1.0 * h;
+  double* X = x.data();
+  const double a_half = (1.0 / 2.0) * h, a_one = 1.0 * h;
   const double b16 = (1.0 / 6.0) * h, b13 = (1.0 / 3.0) * h;
   f(T, x, w.k1, true);
-  for (std::size_t i = 0; i < n; ++i) t[i] = 1.0 * x[i] + a_half * k1[i];
+  for (std::size_t i = 0; i < n; ++i) t[i] = X[i] + a_half * k1[i];
   f(T + (1.0 / 2.0) * h, w.t, w.k2, false);
-  for (std::size_t i = 0; i < n; ++i) t[i] = 1.0 * x[i] + a_zero * k1[i] + a_half * k2[i];
+  for (std::size_t i = 0; i < n; ++i) t[i] = X[i] + a_half * k2[i];
   f(T + (1.0 / 2.0) * h, w.t, w.k3, false);
-  for (std::size_t i = 0; i < n; ++i) t[i] = 1.0 * x[i] + a_zero * k1[i] + a_zero * k2[i] + a_one * k3[i];
+  for (std::size_t i = 0; i < n; ++i) t[i] = X[i] + a_one * k3[i];
   f(T + 1.0 * h, w.t, w.k4, false);
-  for (std::size_t i = 0; i < n; ++i)
-    x[i] = 1.0 * x[i] + b16 * k1[i] + b13 * k2[i] + b13 * k3[i] + b16 * k4[i];
+  for (std::size_t i = 0; i < n; ++i) X[i] = X[i] + b16 * k1[i] + b13 * k2[i] + b13 * k3[i] + b16 * k4[i];
 }
 
 // Runge-Kutta-Gill exactly as the thesis's RKLDEQ (seed lines 3930-4160), including its

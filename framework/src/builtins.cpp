@@ -29,6 +29,8 @@ class CommandPulse : public Event {
     double& target = cmds[vessel_][slot_];
     target = add_ ? target + value_ : value_;
   }
+  double ActiveFrom() const override { return from_; }
+  double ActiveTo() const override { return to_; }
   std::string Describe() const override {
     std::ostringstream os;
     os << "command_pulse: " << vname_ << "." << command_ << (add_ ? " += " : " = ") << value_ << " for "

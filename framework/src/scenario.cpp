@@ -700,7 +700,14 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   struct Act {
     const Actuator* model;
     std::size_t x;  // offset of its states
-    RunMemory* memory;
+    // Its ActuatorIO, bound once to its memory and its vessel's commands and kinematics:
+    // a call sets only T and x.
+    mutable ActuatorIO io;
+  };
+  // An event with the interval of T in which Apply() can change a command (ActiveFrom/To).
+  struct Ev {
+    const Event* model;
+    double from, to;
   };
   struct Force {
     const ForceModel* model;
@@ -735,7 +742,7 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   std::vector<Act> acts;
   std::vector<Force> forces;
   std::vector<Ves> ves;
-  std::vector<const Event*> events;
+  std::vector<Ev> events;
   std::vector<Inter> inters;
   std::vector<std::size_t> continuous_laws;  // the guidance laws with a continuous part
   bool continuous = false, any_forces = false;
@@ -753,6 +760,11 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
       for (std::size_t k = 0; k < nc; ++k) c[k] = h[k];
     }
   }
+  // Scripted events, in file order; one outside its active interval is not called.
+  HELMSMAN_HOT_INLINE void ApplyEvents(double Tn, std::vector<Commands>& cmd) const {
+    for (const Ev& e : events)
+      if (Tn >= e.from && Tn < e.to) e.model->Apply(Tn, cmd);
+  }
   // Actuator outputs -> signals and kinematics of every vessel.
   HELMSMAN_HOT_INLINE void ActuatorPass(double Tn, const double* X) const {
     for (const Ves& v : ves) VesselActuatorPass(v, Tn, X);
@@ -768,8 +780,11 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
     const double* hx = X + v.x;
     Kinematics& k = *v.k;
     k = Kinematics{hx[0], hx[1], hx[2], hx[3], hx[4], hx[5]};
-    const Commands& c = *v.cmd;
-    for (const Act* a = v.a0; a != v.a1; ++a) a->model->Outputs(ActuatorIO{Tn, X + a->x, a->memory, c, k}, s);
+    for (const Act* a = v.a0; a != v.a1; ++a) {
+      a->io.T = Tn;
+      a->io.x = X + a->x;
+      a->model->Outputs(a->io, s);
+    }
     // Stored as a whole (not k.u alone), so that the next whole-struct read of it is not
     // held up by a partial store.
     const double u = v.hull->EffectiveSpeed(hx, s);
@@ -811,10 +826,11 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
         // rates per scenario T: dT_own/dT = time_ratio, x = x_own * length_ratio.
         for (std::size_t k = 0; k < v.hull_states; ++k) hd[k] *= k < 2 ? v.pos_scale : v.rate_scale;
       }
-      const Commands& c = *v.cmd;
-      const Kinematics& k = *v.k;
-      for (const Act* a = v.a0; a != v.a1; ++a)
-        a->model->Derivatives(ActuatorIO{Tn, X + a->x, a->memory, c, k}, *v.s, D + a->x);
+      for (const Act* a = v.a0; a != v.a1; ++a) {
+        a->io.T = Tn;
+        a->io.x = X + a->x;
+        a->model->Derivatives(a->io, *v.s, D + a->x);
+      }
     }
   }
 };
@@ -832,7 +848,7 @@ HELMSMAN_HOT_INLINE void ScenarioData::Plan::Evaluate(ScenarioData& d, double Tn
   if (!continuous) {
     // Events see only T and the commands, and the first actuator pass would be recomputed
     // after them: apply them first, then one pass.
-    for (const Event* e : events) e->Apply(Tn, d.cmd);
+    ApplyEvents(Tn, d.cmd);
     ActuatorPass(Tn, xs.data());
   } else {
     ActuatorPass(Tn, xs.data());
@@ -845,7 +861,7 @@ HELMSMAN_HOT_INLINE void ScenarioData::Plan::Evaluate(ScenarioData& d, double Tn
       GuidanceContext c{Tn, w, vi, d.measurements[vi], vs[vi].channels};
       gs[g].model->EvaluateContinuous(c, d.guidance_memory[g].get(), d.cmd[vi]);
     }
-    for (const Event* e : events) e->Apply(Tn, d.cmd);
+    ApplyEvents(Tn, d.cmd);
     // The same commands give the same outputs: a second pass only for the vessels whose
     // commands changed (nothing else between the passes writes signals or kinematics).
     for (const Ves& v : ves)
@@ -891,8 +907,8 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s), plan_(new Plan) {
   for (std::size_t i = 0; i < n; ++i) {
     const Vessel& v = s.vessels()[i];
     for (std::size_t a = 0; a < v.actuators.size(); ++a)
-      p.acts.push_back(
-          {v.actuators[a].model.get(), v.actuators[a].states.offset, actuator_memory[i][a].get()});
+      p.acts.push_back({v.actuators[a].model.get(), v.actuators[a].states.offset,
+                        ActuatorIO{0.0, nullptr, actuator_memory[i][a].get(), cmd[i], kin[i]}});
     for (std::size_t f = 0; f < v.forces.size(); ++f)
       p.forces.push_back({v.forces[f].model.get(), force_memory[i][f].get()});
   }
@@ -922,7 +938,8 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s), plan_(new Plan) {
     p.any_forces = p.any_forces || !v.forces.empty();
     p.ves.push_back(pv);
   }
-  for (const auto& e : s.events()) p.events.push_back(e.model.get());
+  for (const auto& e : s.events())
+    p.events.push_back({e.model.get(), e.model->ActiveFrom(), e.model->ActiveTo()});
   const auto& ins = s.interactions();
   for (std::size_t j = 0; j < ins.size(); ++j) {
     const auto& in = ins[j];

@@ -128,3 +128,39 @@ TEST(Integrators, EverySchemeRunsAScenario) {
 }
 
 }  // namespace
+
+// Events are called only inside [ActiveFrom(), ActiveTo()) (Event, model.hpp): a command
+// pulse reports its own interval (from_s converted to T with the scenario's L/U), and the
+// evaluation gives the held command outside it and the pulse's inside, with the interval
+// closed at its start and open at its end, as the pulse's own test (T < from || T >= to).
+TEST(Events, PulseWindowAndTheCommandsAroundIt) {
+  TempDir dir;
+  const std::string path = dir / "pulse.yaml";
+  WriteFile(
+      path,
+      "scenario: pulse\ntime: {integrator: rk4, dt_T: 0.04, t_end_T: 1.0}\nvessels:\n"
+      "  - name: A\n    hull: \"" +
+          SourcePath("hulls/mariner/mariner.yaml") +
+          "\"\n    commands: {rudder_deg: 10.0}\n    actuators:\n      - {type: rudder_servo}\n"
+          "events:\n"
+          "  - {type: command_pulse, vessel: A, command: rudder_deg, value: -10, from_T: 0.5, to_T: 0.75}\n"
+          "  - {type: command_pulse, vessel: A, command: rudder_deg, value: 5, mode: add, from_s: "
+          "10.4238250, to_s: 20.847650}\n");
+  auto s = helmsman::Scenario::Load(path, Host());
+  ASSERT_EQ(s->events().size(), 2u);
+  EXPECT_EQ(s->events()[0].model->ActiveFrom(), 0.5);
+  EXPECT_EQ(s->events()[0].model->ActiveTo(), 0.75);
+  // The Mariner's L/U is 20.84765 s: 10.423825 s = 0.5 T and 20.84765 s = 1 T (to 1 ulp).
+  EXPECT_NEAR(s->events()[1].model->ActiveFrom(), 0.5, 1e-15);
+  EXPECT_NEAR(s->events()[1].model->ActiveTo(), 1.0, 1e-15);
+  auto d = s->AllocateData();
+  std::vector<double> dx(s->state_size());
+  // (T, rudder command): before both, at the first's start (both: -10 then +5), inside,
+  // at the first's end (only the second: 10 + 5), and after both.
+  const double cases[][2] = {{0.25, 10.0}, {0.5, -5.0}, {0.7, -5.0}, {0.75, 15.0}, {1.0, 10.0}};
+  for (const auto& c : cases) {
+    d->Derivatives(c[0], d->x, dx);
+    EXPECT_EQ(d->cmd[0][0], c[1]) << "T = " << c[0];
+    EXPECT_EQ(d->held[0][0], 10.0) << "T = " << c[0];  // events never touch the held command
+  }
+}

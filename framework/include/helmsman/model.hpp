@@ -405,6 +405,10 @@ class Event {
   virtual void Connect(const ChannelMap& m) { (void)m; }
   virtual void Apply(double T, std::vector<Commands>& cmds) const = 0;
   virtual std::string Describe() const = 0;  // for summary.json
+  // Apply() changes nothing for T outside [ActiveFrom(), ActiveTo()): the evaluation does not
+  // call it there (a command pulse, a step). The default: active at every T.
+  virtual double ActiveFrom() const { return -std::numeric_limits<double>::infinity(); }
+  virtual double ActiveTo() const { return std::numeric_limits<double>::infinity(); }
 
   // Checked entry point (CheckContext above); `vessel` is the index of the event's vessel.
   void CheckedApply(const CheckContext& c, double T, std::size_t vessel, std::vector<Commands>& cmds) const;

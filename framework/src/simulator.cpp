@@ -320,8 +320,17 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
   memoryless = memoryless && !force_memory;
   const bool has_forces = force_memory;  // force models whose BeginStep() must see T_k
   for (const auto& in : ins) per_step_interactions = per_step_interactions || in.per_step;
-  std::vector<char> continuous(gs.size());
-  for (std::size_t g = 0; g < gs.size(); ++g) continuous[g] = gs[g].model->HasContinuousPart();
+  std::vector<char> continuous(gs.size()), update_states_only(gs.size());
+  for (std::size_t g = 0; g < gs.size(); ++g) {
+    continuous[g] = gs[g].model->HasContinuousPart();
+    update_states_only[g] = gs[g].model->ReadsStatesOnly();
+  }
+  // Whether the sensors and monitors read only the vessels' states (ReadsStatesOnly): with
+  // such readers alone, a step that records nothing needs no evaluation at T_k for them.
+  bool readers_states_only = !per_step_interactions && !has_forces;
+  for (const auto& v : vs)
+    for (const auto& sn : v.sensors) readers_states_only = readers_states_only && sn.model->ReadsStatesOnly();
+  for (const auto& m : ms) readers_states_only = readers_states_only && m.model->ReadsStatesOnly();
   // Steps until each law's next sample (a countdown, not a division per law and step).
   std::vector<int> until_sample(gs.size(), 0);
   std::vector<Commands> held_before = gs.empty() ? std::vector<Commands>{} : d.held;
@@ -356,8 +365,19 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
       bool due = false;
       for (int u : until_sample) due = due || u == 0;
       if (record || due || last || per_step_interactions || has_forces || !ms.empty()) {
-        // Outputs, per-step models and guidance at T_k.
-        if (!valid) {
+        // Outputs, per-step models and guidance at T_k. If every reader now reads only the
+        // vessels' states, they get those (kin.u = NaN) and the outputs stay invalid, so that
+        // the integrator's first stage evaluates them once, with the commands of this sample.
+        bool states_only = readers_states_only && !record && !last;
+        for (std::size_t g = 0; g < gs.size(); ++g)
+          states_only = states_only && (until_sample[g] != 0 || update_states_only[g]);
+        if (!valid && states_only) {
+          for (std::size_t i = 0; i < vs.size(); ++i) {
+            const double* hx = d.x.data() + vs[i].hull_states.offset;
+            d.kin[i] =
+                Kinematics{hx[0], hx[1], hx[2], std::numeric_limits<double>::quiet_NaN(), hx[4], hx[5]};
+          }
+        } else if (!valid) {
           d.EvaluateOutputs(d.T, d.x);
           valid = true;
         }

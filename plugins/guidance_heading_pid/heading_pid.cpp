@@ -57,6 +57,8 @@ class HeadingPid : public GuidanceLaw {
       if (t_s >= pt.t_s) ref = pt.psi_deg;
     return ref;
   }
+  // Update(): the own heading and yaw rate only.
+  bool ReadsStatesOnly() const override { return true; }
   void Update(const GuidanceContext& c, RunMemory* mem, Commands& out) const override {
     auto& m = *static_cast<Memory*>(mem);
     const Kinematics& k = c.world.vessels[c.controlled].kin;

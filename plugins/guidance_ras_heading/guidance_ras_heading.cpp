@@ -147,6 +147,8 @@ class HdgrasAutopilot : public GuidanceLaw {
     out[p_.rudder.slot] = Steer(c, meas, *m);
   }
 
+  // Update(): the measurements, own heading and own yaw rate (no speed, command or signal).
+  bool ReadsStatesOnly() const override { return true; }
   bool HasContinuousPart() const override { return p_.per_stage; }
 
   // DSL DERIVATIVE NOSORT: HDGRAS and the autopilot with the gains of the last Update().

@@ -56,6 +56,8 @@ class RasSpeed : public GuidanceLaw {
 
   std::unique_ptr<RunMemory> AllocateMemory() const override;
   void Update(const GuidanceContext& c, RunMemory* m, Commands& out) const override;
+  // Update(): ADX from the positions and A's heading, or from the measurements.
+  bool ReadsStatesOnly() const override { return true; }
   bool HasContinuousPart() const override { return p_.per_stage; }
   void EvaluateContinuous(const GuidanceContext& c, const RunMemory* m, Commands& out) const override;
   Columns RecordColumns() const override { return {{"ADX", "XOFS", "SW", "speed_cmd"}}; }

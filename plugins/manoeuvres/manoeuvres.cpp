@@ -66,6 +66,8 @@ void RecordBase(const ManoeuvreMemory& m, double* out) {
 // The rudder commands a law writes, and the trim they are relative to.
 class RudderLaw : public GuidanceLaw {
  public:
+  // Every manoeuvre law reads only the own heading and yaw rate (Psi, YawRate above).
+  bool ReadsStatesOnly() const override { return true; }
   void Configure(const ConfigNode& p) {
     if (p.Has("command") && p.Has("commands"))
       p.Child("commands").Fail("give either 'command' or 'commands'", "not both");

@@ -23,6 +23,8 @@ class CollisionWarning : public Monitor {
   CollisionWarning(std::size_t reference, double ady_L, double adx_L)
       : reference_(reference), ady_L_(ady_L), adx_L_(adx_L) {}
   std::unique_ptr<RunMemory> AllocateMemory() const override { return std::make_unique<Memory>(); }
+  // Positions and headings only.
+  bool ReadsStatesOnly() const override { return true; }
   void Check(const WorldView& w, RunMemory* mem, std::vector<MonitorEvent>& events) const override {
     auto& m = *static_cast<Memory*>(mem);
     m.warned.resize(w.vessels.size(), 0);

@@ -38,6 +38,8 @@ class RangeBearingSensor : public Sensor {
 
   std::vector<std::string> Channels() const override { return {"R1", "B1", "BB1", "R2", "B2", "BB2"}; }
 
+  // Positions and headings only (RBMEAS): no effective speed, command or signal.
+  bool ReadsStatesOnly() const override { return true; }
   void Measure(const WorldView& w, std::size_t own, double* out) const override {
     if (!p_.enabled) return;  // IF (N.NE.1) GO TO 7: outputs untouched (RECONSTRUCTED, README R1)
     if (p_.target >= w.vessels.size() || own >= w.vessels.size())

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
+#include "helmsman/output.hpp"
+#include "helmsman/scenario.hpp"
 #include "helmsman/simulator.hpp"
 #include "support/test_support.hpp"
 
@@ -162,5 +165,41 @@ TEST(Events, PulseWindowAndTheCommandsAroundIt) {
     d->Derivatives(c[0], d->x, dx);
     EXPECT_EQ(d->cmd[0][0], c[1]) << "T = " << c[0];
     EXPECT_EQ(d->held[0][0], 10.0) << "T = " << c[0];  // events never touch the held command
+  }
+}
+
+// Readers that read only the vessels' states (ReadsStatesOnly, model.hpp) let Simulate()
+// skip the evaluation at T_k of a step it does not record. Skipping must change no number:
+// a run without a recorder (the evaluation at T_k skipped at every step but the last) ends
+// bitwise where the run recording every step (evaluated at every T_k) ends, with the same
+// monitor events. The range-bearing sensor, HDGRAS, SPDCTR, the collision monitor, the
+// manoeuvre laws and the heading PID all declare it. A declaration that lied would show here
+// (kin.u = NaN in its world) or as a different final state.
+TEST(ReadsStatesOnly, RunWithoutRecorderEqualsRunRecordingEveryStep) {
+  // Per-stage HDGRAS (FEA, FEB), HDGRAS sampled and held (Program #5, #6 SWTCH: the held
+  // command steers), the zigzag (the rudder switches on the sampled heading) and the
+  // heading PID on the KVLCC2 (sampled, held).
+  for (const char* file :
+       {"configs/uhrin1976/fea_approach.yaml", "configs/uhrin1976/feb_turn.yaml",
+        "configs/uhrin1976/program05_approach.yaml", "configs/uhrin1976/program06_swtch.yaml",
+        "configs/manoeuvres/mariner_nonlinear_zigzag_10_10.yaml",
+        "configs/mmg/kvlcc2_twin_rudder_thruster.yaml"}) {
+    auto s = helmsman::Scenario::Load(SourcePath(file), Host(), {"time.record_every=1"});
+    auto d1 = s->AllocateData();
+    helmsman::MemoryRecorder rec;
+    const helmsman::RunResult every = helmsman::Simulate(*s, *d1, &rec);
+    auto d2 = s->AllocateData();
+    const helmsman::RunResult none = helmsman::Simulate(*s, *d2, nullptr);
+    ASSERT_EQ(every.final_state.size(), none.final_state.size()) << file;
+    ASSERT_GT(every.steps, 100) << file;
+    for (std::size_t k = 0; k < none.final_state.size(); ++k)
+      EXPECT_EQ(std::memcmp(&every.final_state[k], &none.final_state[k], sizeof(double)), 0)
+          << file << ": " << s->state_names()[k] << " " << every.final_state[k] << " vs "
+          << none.final_state[k];
+    ASSERT_EQ(every.events.size(), none.events.size()) << file;
+    for (std::size_t e = 0; e < none.events.size(); ++e) {
+      EXPECT_EQ(every.events[e].T, none.events[e].T) << file;
+      EXPECT_EQ(every.events[e].what, none.events[e].what) << file;
+    }
   }
 }

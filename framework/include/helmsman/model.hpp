@@ -330,12 +330,23 @@ struct WorldView {
   std::vector<const VesselSignals*> signals;  // every vessel's signals this evaluation
 };
 
+// What a reader of the world at the start of a step reads (Sensor::Measure,
+// Monitor::Check, GuidanceLaw::Update). A component that reads of every vessel only its
+// hull states (kin.x, kin.y, kin.psi, kin.v, kin.r: in the world they equal the state
+// vector) and fixed data (T, names, hulls, its own measurements and held commands), and not
+// the effective surge speed kin.u, the commands or the signals of this evaluation, returns
+// true from ReadsStatesOnly(). When every reader of a step does, and the step records
+// nothing, Simulate() does not evaluate the outputs at T_k for them: their world then holds
+// the states and kin.u = NaN (so that a wrong declaration shows as a non-finite value). The
+// default, false, is always correct.
+
 // Sensor: measurements taken by one vessel (e.g. range and bearing to another).
 class Sensor {
  public:
   virtual ~Sensor() = default;
   virtual std::vector<std::string> Channels() const = 0;
   virtual void Measure(const WorldView& w, std::size_t own, double* out) const = 0;
+  virtual bool ReadsStatesOnly() const { return false; }  // see above
 
   // Checked entry point (CheckContext above).
   void CheckedMeasure(const CheckContext& c, const WorldView& w, std::size_t own, double* out) const;
@@ -361,6 +372,8 @@ class GuidanceLaw {
   // The sampled part: runs once every sample period (at T = k * period), may change the
   // per-run memory (gain-schedule counters...) and the held commands.
   virtual void Update(const GuidanceContext& c, RunMemory* m, Commands& out) const = 0;
+  // Update() reads of the world only the vessels' states (see Sensor::ReadsStatesOnly).
+  virtual bool ReadsStatesOnly() const { return false; }
   // An optional continuous part, evaluated at every derivative evaluation (the DSL
   // DERIVATIVE section of the thesis programs) from the memory the last Update left; it
   // overwrites the commands it owns. Sensors are measured at every evaluation too.
@@ -427,6 +440,8 @@ class Monitor {
   virtual std::unique_ptr<RunMemory> AllocateMemory() const { return nullptr; }
   // Once per step, at T_k, after the outputs and the measurements.
   virtual void Check(const WorldView& w, RunMemory* m, std::vector<MonitorEvent>& events) const = 0;
+  // Check() reads of the world only the vessels' states (see Sensor::ReadsStatesOnly).
+  virtual bool ReadsStatesOnly() const { return false; }
 
   // Checked entry point (CheckContext above).
   void CheckedCheck(const CheckContext& c, const WorldView& w, RunMemory* m,

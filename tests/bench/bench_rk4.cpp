@@ -21,17 +21,20 @@
 // Before any timing, main() runs every case both ways and exits with status 1 unless every
 // final state agrees to 1e-9 (and the scenarios' integrator, step and state layout match the
 // hand-written constants). At the end it prints, per case, the steps/s of both paths and the
-// ratio plugin time / hand-written time from the best repetition (the least disturbed by the
-// other work on the machine) and from the median, with the target, and one line
-//   RESULT case=... plugin_steps_per_s=... hand_steps_per_s=... ratio_best=... ratio_median=... target=...
+// ratio plugin time / hand-written time from the best repetition and from the median, and the
+// judged ratio: the median of 15 rounds that time both paths back to back (PairedRatio: it
+// cancels the drift of the machine's speed), with the target, and one line
+//   RESULT case=... plugin_steps_per_s=... hand_steps_per_s=... ratio_best=... ratio_median=...
+//          ratio_paired=... paired_min=... paired_max=... target=... status=...
 // per case for tools/bench/run.
 //
 // Options (besides any --benchmark_* flag):
 //   --smoke           agreement checks, then each benchmark briefly (one repetition); no targets
-//   --assert-targets  exit with status 3 if a case misses its target (best-repetition ratio)
+//   --assert-targets  exit with status 3 if a case misses its target (the paired ratio)
 // Defaults: --benchmark_repetitions=7 --benchmark_enable_random_interleaving=true
 //           --benchmark_min_time=0.1
 #include <benchmark/benchmark.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -67,6 +70,15 @@ const char* const kFeaScenario = HELMSMAN_BENCH_FEA_SCENARIO;
 const char* const kSlopesDir = HELMSMAN_BENCH_SLOPES_DIR;
 
 inline double Sat(double lim, double x) { return x < -lim ? -lim : (x > lim ? lim : x); }
+
+// The hand-written runs are not inlined into their callers, so that the Google Benchmark
+// functions and the paired rounds time the very same machine code (two inlined copies of a
+// small loop can differ by 10 % in speed from their placement alone).
+#if defined(__GNUC__)
+#define BENCH_NOINLINE __attribute__((noinline))
+#else
+#define BENCH_NOINLINE
+#endif
 
 // Classical RK4 on a fixed-size array.
 template <std::size_t N, class F>
@@ -131,7 +143,7 @@ struct Derivs {
   }
 };
 
-State Run() {
+BENCH_NOINLINE State Run() {
   State x{0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0};
   Derivs f;
   for (long k = 0; k < kSteps; ++k) Rk4Step(f, k * kDt, kDt, x);  // T_k = k*dt, as Simulate
@@ -206,7 +218,7 @@ struct Derivs {
 
 inline double Command(long k) { return k * kDt >= kStartT - 1e-9 ? -kRudderDeg : 0.0; }
 
-State Run() {
+BENCH_NOINLINE State Run() {
   State x{0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0};
   Derivs f;
   for (long k = 0; k < kSteps; ++k) {
@@ -239,7 +251,7 @@ struct KernelDerivs {
   }
 };
 
-State RunKernel(const helmsman::nonlinear3dof::Expansion& e) {
+BENCH_NOINLINE State RunKernel(const helmsman::nonlinear3dof::Expansion& e) {
   State x{0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0};
   KernelDerivs f;
   f.e = &e;
@@ -333,7 +345,7 @@ inline void GillStep(const Derivs& f, double T, double h, State& y) {
   for (std::size_t i = 0; i < kN; ++i) y[i] += h6 * k[i] - q[i] / 3;
 }
 
-State Run(const helmsman::slopes::Table& table) {
+BENCH_NOINLINE State Run(const helmsman::slopes::Table& table) {
   State x{5.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.4, 0.0, 1.5, 0.0, 0.0, 0.0};
   Derivs f;
   f.table = &table;
@@ -465,6 +477,94 @@ class RateReporter : public benchmark::ConsoleReporter {
 };
 
 // ---------------------------------------------------------------------------------------
+// Paired timing: the judged ratio. The machine's speed drifts (a shared virtual machine):
+// the fastest repetitions of two benchmarks may come from different moments. So each case
+// is also timed in rounds, the plugin path and the hand-written loop back to back (their
+// order alternating), each for kRoundSeconds of process CPU time after one untimed run; the
+// ratio of a round is
+// its plugin time per step over its hand-written time per step, and the case's ratio is
+// the median of its rounds' ratios.
+
+constexpr int kRounds = 15;
+constexpr double kRoundSeconds = 0.05;
+
+double CpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// CPU seconds per integration step of `run` (one whole run of `steps` steps per call),
+// after one untimed run (so that the other path's turn leaves no cold caches in the time).
+template <class F>
+double SecondsPerStep(F&& run, long steps, double min_s) {
+  run();
+  long n = 0;
+  const double t0 = CpuSeconds();
+  double t = t0;
+  do {
+    run();
+    ++n;
+    t = CpuSeconds();
+  } while (t - t0 < min_s);
+  return (t - t0) / (static_cast<double>(n) * static_cast<double>(steps));
+}
+
+struct Paired {
+  double median = 0, lo = 0, hi = 0;  // of the rounds' ratios
+};
+
+template <class P, class H>
+Paired PairedRatio(P&& plugin, H&& hand, long steps, int rounds, double min_s) {
+  std::vector<double> r;
+  for (int k = 0; k < rounds; ++k) {
+    double tp, th;
+    if (k % 2 == 0) {
+      tp = SecondsPerStep(plugin, steps, min_s);
+      th = SecondsPerStep(hand, steps, min_s);
+    } else {
+      th = SecondsPerStep(hand, steps, min_s);
+      tp = SecondsPerStep(plugin, steps, min_s);
+    }
+    r.push_back(tp / th);
+  }
+  std::sort(r.begin(), r.end());
+  const std::size_t m = r.size() / 2;
+  return {r.size() % 2 ? r[m] : 0.5 * (r[m - 1] + r[m]), r.front(), r.back()};
+}
+
+// One run of each path, as the benchmarks time them.
+auto PluginRun(const helmsman::Scenario& sc) {
+  return [&sc] {
+    auto data = sc.AllocateData();
+    helmsman::RunResult res = helmsman::Simulate(sc, *data, nullptr);
+    benchmark::DoNotOptimize(res.final_state.data());
+    benchmark::ClobberMemory();
+  };
+}
+template <class F>
+auto HandRun(F f) {
+  return [f] {
+    auto x = f();
+    benchmark::DoNotOptimize(x.data());
+    benchmark::ClobberMemory();
+  };
+}
+
+Paired PairedCase(const std::string& name, int rounds, double min_s) {
+  const Loaded& l = *g_loaded;
+  if (name == "linear_servo")
+    return PairedRatio(PluginRun(*l.linear), HandRun(linear::Run), linear::kSteps, rounds, min_s);
+  if (name == "nonlinear_turn")
+    return PairedRatio(PluginRun(*l.nonlinear), HandRun(nonlinear::Run), nonlinear::kSteps, rounds, min_s);
+  if (name == "nonlinear_turn_kernel")
+    return PairedRatio(PluginRun(*l.nonlinear), HandRun([&l] { return nonlinear::RunKernel(*l.expansion); }),
+                       nonlinear::kSteps, rounds, min_s);
+  return PairedRatio(PluginRun(*l.fea), HandRun([&l] { return fea::Run(l.slopes); }), fea::kSteps, rounds,
+                     min_s);
+}
+
+// ---------------------------------------------------------------------------------------
 // Agreement before timing.
 
 template <std::size_t N>
@@ -585,8 +685,8 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
 
-  std::printf("\n%-22s %14s %14s %11s %11s %7s  %s\n", "case", "plugin steps/s", "hand steps/s", "ratio best",
-              "ratio med.", "target", smoke ? "(smoke: no targets)" : "");
+  std::printf("\n%-22s %14s %14s %11s %11s %18s %7s  %s\n", "case", "plugin steps/s", "hand steps/s",
+              "ratio best", "ratio med.", "ratio paired", "target", smoke ? "(smoke: no targets)" : "");
   bool missed = false;
   for (const Case& c : kCases) {
     const double pb = reporter.Best(c.plugin), hb = reporter.Best(c.hand);
@@ -598,17 +698,21 @@ int main(int argc, char** argv) {
     }
     // Time per step is 1/rate: plugin time / hand-written time = hand rate / plugin rate.
     const double rb = hb / pb, rm = (pm > 0 && hm > 0) ? hm / pm : rb;
-    const bool pass = rb <= c.target;
+    // The judged figure: the paired rounds (smoke: one short round, no target).
+    const Paired pr = smoke ? PairedCase(c.name, 1, 0.0) : PairedCase(c.name, kRounds, kRoundSeconds);
+    const bool pass = pr.median <= c.target;
     missed = missed || !pass;
-    std::printf("%-22s %14.4g %14.4g %10.2fx %10.2fx %6.2fx  %s\n", c.name, pb, hb, rb, rm, c.target,
-                smoke ? "" : (pass ? "PASS" : "MISS"));
+    std::printf("%-22s %14.4g %14.4g %10.2fx %10.2fx %6.2fx (%.2f-%.2f) %6.2fx  %s\n", c.name, pb, hb, rb, rm,
+                pr.median, pr.lo, pr.hi, c.target, smoke ? "" : (pass ? "PASS" : "MISS"));
     std::printf(
         "RESULT case=%s plugin_steps_per_s=%.6g hand_steps_per_s=%.6g ratio_best=%.4f ratio_median=%.4f "
-        "target=%.2f status=%s\n",
-        c.name, pb, hb, rb, rm, c.target, smoke ? "smoke" : (pass ? "PASS" : "MISS"));
+        "ratio_paired=%.4f paired_min=%.4f paired_max=%.4f target=%.2f status=%s\n",
+        c.name, pb, hb, rb, rm, pr.median, pr.lo, pr.hi, c.target,
+        smoke ? "smoke" : (pass ? "PASS" : "MISS"));
   }
   std::printf(
       "ratio = plugin-path time / hand-written time per step (best: the fastest repetition of each, "
-      "med.: the medians)\n");
+      "med.: the medians; paired, judged: the median of %d rounds timed back to back, with their range)\n",
+      kRounds);
   return (assert_targets && !smoke && missed) ? 3 : 0;
 }

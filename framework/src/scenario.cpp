@@ -746,6 +746,7 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   std::vector<Inter> inters;
   std::vector<std::size_t> continuous_laws;  // the guidance laws with a continuous part
   bool continuous = false, any_forces = false;
+  bool separate = false;  // !continuous && !any_forces && inters.empty() (Derivatives())
 
   // EvaluateOutputs() of `d` (defined below).
   void Evaluate(ScenarioData& d, double Tn, const std::vector<double>& xs) const;
@@ -818,19 +819,20 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   }
   // Hull and actuator derivatives from the current outputs.
   HELMSMAN_HOT_INLINE void StateDerivatives(double Tn, const double* X, double* D) const {
-    for (const Ves& v : ves) {
-      double* hd = D + v.x;
-      v.hull->Derivatives(Tn, X + v.x, *v.s, hd);
-      if (v.scaled) {
-        // The hull works in its own L and T; positions are in the scenario's lengths and all
-        // rates per scenario T: dT_own/dT = time_ratio, x = x_own * length_ratio.
-        for (std::size_t k = 0; k < v.hull_states; ++k) hd[k] *= k < 2 ? v.pos_scale : v.rate_scale;
-      }
-      for (const Act* a = v.a0; a != v.a1; ++a) {
-        a->io.T = Tn;
-        a->io.x = X + a->x;
-        a->model->Derivatives(a->io, *v.s, D + a->x);
-      }
+    for (const Ves& v : ves) VesselStateDerivatives(v, Tn, X, D);
+  }
+  HELMSMAN_HOT_INLINE void VesselStateDerivatives(const Ves& v, double Tn, const double* X, double* D) const {
+    double* hd = D + v.x;
+    v.hull->Derivatives(Tn, X + v.x, *v.s, hd);
+    if (v.scaled) {
+      // The hull works in its own L and T; positions are in the scenario's lengths and all
+      // rates per scenario T: dT_own/dT = time_ratio, x = x_own * length_ratio.
+      for (std::size_t k = 0; k < v.hull_states; ++k) hd[k] *= k < 2 ? v.pos_scale : v.rate_scale;
+    }
+    for (const Act* a = v.a0; a != v.a1; ++a) {
+      a->io.T = Tn;
+      a->io.x = X + a->x;
+      a->model->Derivatives(a->io, *v.s, D + a->x);
     }
   }
 };
@@ -948,6 +950,7 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s), plan_(new Plan) {
                         !in.per_step});
   }
   p.continuous = s.has_continuous_guidance();
+  p.separate = !p.continuous && !p.any_forces && p.inters.empty();
   for (std::size_t g = 0; g < s.guidance().size(); ++g)
     if (s.guidance()[g].model->HasContinuousPart()) p.continuous_laws.push_back(g);
 }
@@ -970,6 +973,17 @@ void ScenarioData::Measure(const WorldView& w) {
 
 void ScenarioData::Derivatives(double Tn, const std::vector<double>& xs, std::vector<double>& dx) {
   const Plan& p = *plan_;
+  if (p.separate) {
+    // No continuous guidance, force model or interaction: each vessel's derivatives depend
+    // on its own outputs alone, so each vessel is evaluated in one pass (Evaluate's order).
+    p.CopyHeld();
+    p.ApplyEvents(Tn, cmd);
+    for (const Plan::Ves& v : p.ves) {
+      p.VesselActuatorPass(v, Tn, xs.data());
+      p.VesselStateDerivatives(v, Tn, xs.data(), dx.data());
+    }
+    return;
+  }
   p.Evaluate(*this, Tn, xs);
   p.StateDerivatives(Tn, xs.data(), dx.data());
 }

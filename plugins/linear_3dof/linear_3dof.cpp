@@ -66,7 +66,10 @@ std::vector<StateSpec> Linear3Dof::States() const {
 //   v' = (I1 A22 - I2 A21)/D;   r' = (I2 A11 - I1 A12)/D;  u' = I3/A33
 //   x' = u cos psi - v sin psi;  y' = u sin psi + v cos psi;  psi' = r
 void Linear3Dof::Derivatives(double, const double* x, const VesselSignals& s, double* dx) const {
-  const double psi = x[2], u_state = x[3], v = x[4], r = x[5];
+  // sin and cos first: nothing else is live across the call then (every xmm register is
+  // caller-saved), so nothing is spilled around it.
+  const double c = std::cos(x[2]), sn = std::sin(x[2]);
+  const double u_state = x[3], v = x[4], r = x[5];
   const double u = sig_.Effective(x, s);
   const double d = s[sig_.rudder];
   const double IF1 = k_.KA1 * (d + s[sig_.eq_Y]) + s.Y;
@@ -75,8 +78,8 @@ void Linear3Dof::Derivatives(double, const double* x, const VesselSignals& s, do
   const double I1 = -k_.B11 * v - k_.B21 * r + IF1;
   const double I2 = -k_.B12 * v - k_.B22 * r + IF2;
   const double I3 = -k_.B33 * u_state + IF3;
-  dx[0] = u * std::cos(psi) - v * std::sin(psi);
-  dx[1] = u * std::sin(psi) + v * std::cos(psi);
+  dx[0] = u * c - v * sn;
+  dx[1] = u * sn + v * c;
   dx[2] = r;
   // When a propulsion plant sets the speed, the hull's surge equation is not used (the
   // thesis's CDDOT2 "computed but unused", digest 2.3); its state is frozen.

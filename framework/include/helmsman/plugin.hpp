@@ -25,7 +25,9 @@
 #include "helmsman/model.hpp"
 #include "helmsman/optim.hpp"
 
-#define HELMSMAN_PLUGIN_ABI_VERSION 4  // 3: declared command and signal channels; 4: Event::ActiveFrom/To, ReadsStatesOnly
+// 3: declared command and signal channels; 4: Event::ActiveFrom/ActiveTo and
+// Sensor/Monitor/GuidanceLaw::ReadsStatesOnly (the vtables grew).
+#define HELMSMAN_PLUGIN_ABI_VERSION 4
 
 #define HELMSMAN_STR2(x) #x
 #define HELMSMAN_STR(x) HELMSMAN_STR2(x)

@@ -16,11 +16,8 @@ namespace helmsman::app {
 
 namespace {
 
-std::string Num(double v) {
-  std::ostringstream os;
-  os << std::setprecision(12) << v;
-  return os.str();
-}
+// Numbers in messages: 12 significant digits.
+std::string Num(double v) { return FormatNumber(v, 12); }
 
 void CheckOptions(const InteractionOptions& o, const std::vector<std::string>& models) {
   for (const auto& [name, v] : {std::pair<const char*, double>{"dx-min", o.dx_min},

@@ -12,6 +12,12 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# Every product and sum is rounded on its own: GCC would otherwise fuse them into one
+# multiply-add in code compiled for a CPU that has one (nonlinear_3dof's AVX-512 form), and a
+# number would depend on the CPU. Baseline x86-64 has no FMA, so this changes no result.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-ffp-contract=off)
+endif()
 
 include(GNUInstallDirs)
 # Build tree mirrors the install tree: bin/helmsman finds ../lib/helmsman/plugins.

@@ -5,6 +5,11 @@
 #include <map>
 #include <tuple>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define HELMSMAN_NONLINEAR_AVX512 1
+#endif
+
 namespace helmsman::nonlinear3dof {
 
 namespace {
@@ -169,6 +174,33 @@ void Expansion::Compile() {
   by_n_.fill(0);
   for (const Product& q : products_) ++by_n_[q.n + 1];
   for (int n = 1; n < 6; ++n) by_n_[n] += by_n_[n - 1];
+  CompileBlocks();
+}
+
+void Expansion::CompileBlocks() {
+  blocks_.clear();
+#ifdef HELMSMAN_NONLINEAR_AVX512
+  if (!__builtin_cpu_supports("avx512f")) return;
+  for (int j = 0; j < 4; ++j)
+    if (max_power_[j] > 3) return;  // the table would not fit in two registers
+  const int places = 4 * width_;
+  blocks_.resize(static_cast<std::size_t>((places + 7) / 8));
+  for (Block& b : blocks_)
+    for (int l = 0; l < 8; ++l) {
+      b.coeff[l] = -0.0;
+      for (int k = 0; k < 4; ++k) b.factor[k][l] = 12;  // 1.0
+    }
+  int place[3] = {0, 0, 0};
+  for (const Term& t : terms_) {
+    const int at = 4 * place[t.force]++ + t.force;
+    Block& b = blocks_[static_cast<std::size_t>(at / 8)];
+    b.coeff[at % 8] = t.coeff;
+    const int pw[4] = {t.pu, t.pv, t.pr, t.pd};
+    int n = 0;
+    for (int j = 0; j < 4; ++j)
+      if (pw[j] > 0) b.factor[n++][at % 8] = 4 * (pw[j] - 1) + j;
+  }
+#endif
 }
 
 Expansion::Primes Expansion::ToPrime(double u, double v, double r) const {
@@ -188,7 +220,7 @@ Expansion::Primes Expansion::ToPrime(double u, double v, double r) const {
 // plain loop  f[t.force] += t.coeff * IPow(u, pu) * IPow(v, pv) * IPow(r, pr) * IPow(d, pd),
 // bit for bit; the loop took 3-4 times as long.) The term values are computed first, grouped
 // by their number of factors, then summed: three independent sums side by side.
-std::array<double, 3> Expansion::Forces(const Primes& p, double d) const {
+std::array<double, 3> Expansion::ForcesPortable(const Primes& p, double d) const {
   double table[4 * kMaxPower];
   double* t = table;
   const double x[4] = {p.u, p.v, p.r, d};
@@ -214,6 +246,10 @@ std::array<double, 3> Expansion::Forces(const Primes& p, double d) const {
     f[1] += vy[i];
     f[2] += vn[i];
   }
+  return RigidBody(p, f);
+}
+
+std::array<double, 3> Expansion::RigidBody(const Primes& p, std::array<double, 3> f) const {
   if (conv_.rigid_body_coriolis) {
     const double m = mass_.m, xG = mass_.xG;
     f[0] += m * (p.v * p.r + xG * p.r * p.r);
@@ -222,6 +258,45 @@ std::array<double, 3> Expansion::Forces(const Primes& p, double d) const {
   }
   return f;
 }
+
+std::array<double, 3> Expansion::Forces(const Primes& p, double d) const {
+  return blocks_.empty() ? ForcesPortable(p, d) : ForcesAvx512(p, d);
+}
+
+#ifdef HELMSMAN_NONLINEAR_AVX512
+// The arithmetic of ForcesPortable(), eight places at a time: x^2 = x x, x^3 = x^2 x, each
+// place  ((((coeff f0) f1) f2) f3)  with the missing factors 1.0, and the sums X, Y, N as the
+// lanes 0-2 of one 4-lane accumulator, from 0 and in the hull file's order. (The build has
+// -ffp-contract=off: no product and sum are fused into one multiply-add.)
+__attribute__((target("avx512f"))) std::array<double, 3> Expansion::ForcesAvx512(const Primes& p,
+                                                                                 double d) const {
+  // (The maskz_ forms with every lane kept are the plain instructions; GCC 12's plain
+  // intrinsics start from an "undefined" register and warn about it, PR 105593.)
+  const __m256d a = _mm256_set_pd(d, p.r, p.v, p.u);
+  const __m256d a2 = _mm256_mul_pd(a, a);
+  const __m256d a3 = _mm256_mul_pd(a2, a);
+  const __m512d lo =
+      _mm512_maskz_insertf64x4(0xFF, _mm512_maskz_insertf64x4(0xFF, _mm512_setzero_pd(), a, 0), a2, 1);
+  const __m512d hi = _mm512_maskz_insertf64x4(0xFF, _mm512_set1_pd(1.0), a3, 0);
+  __m512d sum = _mm512_setzero_pd();  // lanes 0-2: X, Y, N (lanes 4-7 are not used)
+  const int steps = width_;
+  const Block* b = blocks_.data();
+  for (int i = 0; i < steps; i += 2, ++b) {
+    __m512d v = _mm512_load_pd(b->coeff);
+    for (int k = 0; k < 4; ++k)
+      v = _mm512_mul_pd(v, _mm512_permutex2var_pd(lo, _mm512_load_si512(b->factor[k]), hi));
+    sum = _mm512_add_pd(sum, v);                                                                // step i
+    if (i + 1 < steps) sum = _mm512_add_pd(sum, _mm512_maskz_shuffle_f64x2(0xFF, v, v, 0x4E));  // step i + 1
+  }
+  alignas(64) double f[8];
+  _mm512_store_pd(f, sum);
+  return RigidBody(p, {f[0], f[1], f[2]});
+}
+#else
+std::array<double, 3> Expansion::ForcesAvx512(const Primes& p, double d) const {
+  return ForcesPortable(p, d);
+}
+#endif
 
 std::array<std::array<double, 4>, 3> Expansion::ForceJacobian(const Primes& p, double d) const {
   std::array<std::array<double, 4>, 3> J{};

@@ -60,6 +60,10 @@ class Expansion {
   // Hydrodynamic prime forces (X, Y, N) from the primed variables and the rudder d (rad),
   // including the explicit rigid-body terms if conventions ask for them.
   std::array<double, 3> Forces(const Primes& p, double d) const;
+  // The same numbers from the portable loop only (Forces() takes the AVX-512 form when the CPU
+  // has it and every power is at most 3; the two are equal bit for bit, which a test checks).
+  std::array<double, 3> ForcesPortable(const Primes& p, double d) const;
+  bool UsesAvx512() const { return !blocks_.empty(); }
   // Analytic partial derivatives d(X,Y,N)/d(u', v', r', d) of Forces (row = force).
   std::array<std::array<double, 4>, 3> ForceJacobian(const Primes& p, double d) const;
   // Linear rudder coefficients X_d, Y_d, N_d (the terms "Xd", "Yd", "Nd"; 0 if absent).
@@ -82,6 +86,21 @@ class Expansion {
     std::array<std::uint8_t, 4> factor;  // indices into the power table, in the order u, v, r, d
   };
   void Compile();
+  void CompileBlocks();
+  std::array<double, 3> ForcesAvx512(const Primes& p, double d) const;
+  std::array<double, 3> RigidBody(const Primes& p, std::array<double, 3> f) const;
+
+  // Forces() in AVX-512 form, built by CompileBlocks() when every power is at most 3 and the
+  // CPU has AVX-512F. The table of powers is then 16 numbers in two registers: u', v', r', d
+  // (0-3), their squares (4-7), their cubes (8-11) and 1.0 (12-15). Place 4 i + k holds term i
+  // of force k (k = 3 and places past a shorter sum: -0.0 times 1.0, which adds nothing); each
+  // block is 8 places, i.e. two steps of the three sums. Each place's value is its coefficient
+  // times four table entries, left to right (a missing factor is 1.0, which changes nothing).
+  struct alignas(64) Block {
+    double coeff[8];
+    std::int64_t factor[4][8];  // table indices, in the order u, v, r, d
+  };
+  std::vector<Block> blocks_;
 
   Conventions conv_;
   MassData mass_;

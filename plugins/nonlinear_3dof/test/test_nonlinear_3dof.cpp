@@ -489,6 +489,73 @@ TEST(NonlinearTermNames, ForcesEqualThePlainTermLoopBitwise) {
   EXPECT_EQ(compared, 600);
 }
 
+// On a CPU with AVX-512F, Forces() of a hull whose powers are at most 3 evaluates eight
+// products at a time (nonlinear_3dof.cpp, ForcesAvx512). It must give the plain term loop's
+// numbers bit for bit, as the portable form does: the Mariner's 40 terms, and a file with the
+// terms in mixed order, squares and cubes of all four variables, and a rigid-body part. Inputs
+// include zeros of both signs, subnormals, huge values (products overflow to inf) and NaN (for
+// NaN only NaN-ness is compared: which operand's payload survives a product is not fixed).
+// Exact equality is the claim itself.
+TEST(NonlinearTermNames, Avx512FormEqualsThePlainTermLoopBitwise) {
+  std::string y = kHeader;
+  y += "  Nddd: 45\n  Y0: -4\n  Xuvrd: 93\n  N0uu: 3\n  Yvvr: 150\n  Xu: -184\n  Nrrrd: 7.25\n"
+       "  Yd: 278\n  N0: 3\n  Xvv: -899\n  Yuuvd: 11\n  Nv: -264\n  Xuuuvvvrrrddd: 0.5\n";
+  std::string rigid = y;
+  rigid.replace(rigid.find("in_coefficients"), std::string("in_coefficients").size(), "explicit");
+  const Expansion files[3] = {Expansion::Read(ConfigNode::LoadFile(kMariner)),
+                              Expansion::Read(ConfigNode::LoadString(y, "p.yaml")),
+                              Expansion::Read(ConfigNode::LoadString(rigid, "r.yaml"))};
+  if (!files[0].UsesAvx512()) GTEST_SKIP() << "this CPU has no AVX-512F: Forces() is the portable form only";
+  auto ipow = [](double x, int n) {
+    double r = 1.0;
+    for (int i = 0; i < n; ++i) r *= x;
+    return r;
+  };
+  const double special[] = {0.0, -0.0, 4.9e-324, -2.2e-308, 1e-160, 1e103, -1e200, 1e308, NAN};
+  int compared = 0;
+  for (const Expansion& e : files) {
+    ASSERT_TRUE(e.UsesAvx512());
+    for (int i = 0; i < 400; ++i) {
+      auto p = e.ToPrime(0.3 + 0.01 * i, 0.2 * std::sin(0.37 * i), 0.15 * std::cos(0.21 * i));
+      double d = 0.6 * std::sin(0.13 * i + 0.4) - (i % 7 == 0 ? 0.6 : 0.0);
+      if (i >= 200) {  // one or two variables replaced by a special value
+        const double sv = special[i % 9], sw = special[(i / 9) % 9];
+        double* var[4] = {&p.u, &p.v, &p.r, &d};
+        *var[i % 4] = sv;
+        if (i % 3 == 0) *var[(i / 4) % 4] = sw;
+      }
+      std::array<double, 3> ref{0, 0, 0};
+      for (const Term& t : e.terms())
+        ref[t.force] += t.coeff * ipow(p.u, t.pu) * ipow(p.v, t.pv) * ipow(p.r, t.pr) * ipow(d, t.pd);
+      if (e.conventions().rigid_body_coriolis) {
+        const double m = e.mass().m, xG = e.mass().xG;
+        ref[0] += m * (p.v * p.r + xG * p.r * p.r);
+        ref[1] -= m * p.u_total * p.r;
+        ref[2] -= m * xG * p.u_total * p.r;
+      }
+      const std::array<double, 3> f = e.Forces(p, d), g = e.ForcesPortable(p, d);
+      for (int k = 0; k < 3; ++k) {
+        if (std::isnan(ref[k])) {
+          EXPECT_TRUE(std::isnan(f[k]) && std::isnan(g[k])) << "force " << k << " at " << i;
+        } else {
+          EXPECT_EQ(std::memcmp(&f[k], &ref[k], sizeof(double)), 0)
+              << "file " << (&e - files) << " force " << k << " at " << i << ": " << f[k] << " vs " << ref[k];
+          EXPECT_EQ(std::memcmp(&g[k], &ref[k], sizeof(double)), 0) << "force " << k << " at " << i;
+        }
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 3 * 400 * 3);
+}
+
+// Powers above 3 do not fit the AVX-512 table: such a hull uses the portable form.
+TEST(NonlinearTermNames, PowerAboveThreeUsesThePortableForm) {
+  const Expansion e =
+      Expansion::Read(ConfigNode::LoadString(std::string(kHeader) + "  Xuuuu: -3.5\n  Nr: -166\n", "q.yaml"));
+  EXPECT_FALSE(e.UsesAvx512());
+}
+
 TEST(NonlinearTermNames, PowerAboveTheTableLimitIsError) {
   const std::string msg = ErrorOf(std::string(kHeader) + "  Xuuuuuuuuuuuuuuuu: 1\n");  // u^16
   EXPECT_NE(msg.find("bad.yaml:11:"), std::string::npos) << msg;

@@ -165,7 +165,10 @@ struct CsvRecorder::Writer {
           last_len[i] = static_cast<unsigned char>(e - last_text[i].data());
           last_bits[i] = bits;
         }
-        std::memcpy(p, last_text[i].data(), last_len[i]);
+        // All 32 bytes (the row has room for 33 a column): a copy of known size is two
+        // register moves, where one of last_len[i] bytes compiled to `rep movsq`, which
+        // was half of this loop's time.
+        std::memcpy(p, last_text[i].data(), sizeof last_text[i]);
         p += last_len[i];
       }
       *p++ = '\n';

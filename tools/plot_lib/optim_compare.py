@@ -38,7 +38,7 @@ def main(out_dir):
         ax.legend(fontsize=8)
     tmp = os.path.join(out_dir, "optimizer_comparison.png.tmp")
     fig.tight_layout()
-    fig.savefig(tmp, dpi=110, format="png")
+    fig.savefig(tmp, dpi=110, format="png", pil_kwargs={"compress_level": 3})  # as helmsman_plot.save_figure
     os.replace(tmp, os.path.join(out_dir, "optimizer_comparison.png"))
     print("wrote %s" % os.path.join(out_dir, "optimizer_comparison.png"))
     return 0

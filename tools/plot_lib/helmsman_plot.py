@@ -305,14 +305,14 @@ def _new_figure(nrows=1, height=None):
 PNG_OPTIONS = {"compress_level": 3}
 
 
-def save_figure(fig, path):
-    """Save fig as PNG at path atomically (via path + '.tmp')."""
+def save_figure(fig, path, dpi=120):
+    """Save fig as PNG at path atomically (via path + '.tmp'), then close it."""
     tmp = path + ".tmp"
     try:
         # zlib level 3, not PIL's default 6: the same pixels, files about 9 % larger (63 KB
         # instead of 58 KB), the PNG encoding 23 ms instead of 32 ms a figure (helmsman
         # reproduce draws 61 of them).
-        fig.savefig(tmp, format="png", dpi=120, pil_kwargs=PNG_OPTIONS)
+        fig.savefig(tmp, format="png", dpi=dpi, pil_kwargs=PNG_OPTIONS)
         os.replace(tmp, path)
     except Exception:
         try:

@@ -10,6 +10,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+from helmsman_plot import save_figure  # noqa: E402  (atomic PNG write, as every plot)
+
 
 def main(out_dir):
     path = os.path.join(out_dir, "optimizer_history.csv")
@@ -36,10 +39,8 @@ def main(out_dir):
         ax.set_title("%s: best cost against evaluations" % prob)
         ax.grid(True, which="both", linewidth=0.3)
         ax.legend(fontsize=8)
-    tmp = os.path.join(out_dir, "optimizer_comparison.png.tmp")
     fig.tight_layout()
-    fig.savefig(tmp, dpi=110, format="png", pil_kwargs={"compress_level": 3})  # as helmsman_plot.save_figure
-    os.replace(tmp, os.path.join(out_dir, "optimizer_comparison.png"))
+    save_figure(fig, os.path.join(out_dir, "optimizer_comparison.png"), dpi=110)
     print("wrote %s" % os.path.join(out_dir, "optimizer_comparison.png"))
     return 0
 

@@ -728,6 +728,7 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
     Commands* cmd;
     const Act *a0, *a1;            // its actuators
     const Force *f0, *f1;          // its force models
+    bool kinematics;               // some actuator reads io.kin (Actuator::ReadsKinematics)
     bool scaled;                   // the hull's own L and T differ from the scenario's
     double pos_scale, rate_scale;  // time_ratio * length_ratio, time_ratio * 1.0
   };
@@ -771,13 +772,24 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
     for (const Ves& v : ves) VesselActuatorPass(v, Tn, X);
   }
   // The same for one vessel (its actuators see only its own commands and kinematics).
-  HELMSMAN_HOT_INLINE void VesselActuatorPass(const Ves& v, double Tn, const double* X) const {
+  // Without `kinematics` (nothing reads them: see Derivatives()), its kinematics are left
+  // as they are and the effective speed is not computed.
+  HELMSMAN_HOT_INLINE void VesselActuatorPass(const Ves& v, double Tn, const double* X,
+                                              bool kinematics = true) const {
     VesselSignals& s = *v.s;
     s.X = s.Y = s.N = s.K = 0;
     // Every evaluation starts from the defaults. Only a signal with a writer can differ
     // from its default (components write the signals they declare), so only those are reset.
     double* sig = s.v.data();
     for (std::size_t k = 0; k < v.n_written; ++k) sig[v.written[k]] = v.defaults[v.written[k]];
+    if (!kinematics) {
+      for (const Act* a = v.a0; a != v.a1; ++a) {
+        a->io.T = Tn;
+        a->io.x = X + a->x;
+        a->model->Outputs(a->io, s);
+      }
+      return;
+    }
     const double* hx = X + v.x;
     Kinematics& k = *v.k;
     k = Kinematics{hx[0], hx[1], hx[2], hx[3], hx[4], hx[5]};
@@ -934,6 +946,8 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s), plan_(new Plan) {
     pv.a1 = act += v.actuators.size();
     pv.f0 = force;
     pv.f1 = force += v.forces.size();
+    pv.kinematics = false;
+    for (const auto& a : v.actuators) pv.kinematics = pv.kinematics || a.model->ReadsKinematics();
     pv.scaled = v.time_ratio != 1.0 || v.length_ratio != 1.0;
     pv.pos_scale = v.time_ratio * v.length_ratio;
     pv.rate_scale = v.time_ratio * 1.0;
@@ -976,10 +990,12 @@ void ScenarioData::Derivatives(double Tn, const std::vector<double>& xs, std::ve
   if (p.separate) {
     // No continuous guidance, force model or interaction: each vessel's derivatives depend
     // on its own outputs alone, so each vessel is evaluated in one pass (Evaluate's order).
+    // Its kinematics are read by its actuators alone, if by anything (the hull has the
+    // states and signals), so they are computed only when one of them reads them.
     p.CopyHeld();
     p.ApplyEvents(Tn, cmd);
     for (const Plan::Ves& v : p.ves) {
-      p.VesselActuatorPass(v, Tn, xs.data());
+      p.VesselActuatorPass(v, Tn, xs.data(), v.kinematics);
       p.VesselStateDerivatives(v, Tn, xs.data(), dx.data());
     }
     return;
@@ -1235,7 +1251,7 @@ void Actuator::CheckedDerivatives(const CheckContext& c, const ActuatorIO& io, c
   call.InCommands(CommandsRead(), io.cmd);
   call.InSignals(SignalsRead(), s);
   call.InSignals(SignalsWritten(), s);
-  call.InKinematics("", io.kin);
+  if (ReadsKinematics()) call.InKinematics("", io.kin);
   call.Go();
   Derivatives(io, s, dxdT);
   for (std::size_t i = 0; i < specs.size(); ++i) call.Out("d/dT of state '" + specs[i].name + "'", dxdT[i]);

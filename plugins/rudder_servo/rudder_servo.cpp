@@ -37,6 +37,7 @@ class RudderServo : public Actuator {
     io_.cmd = m.Command(io_.command);
     io_.sig = m.Signal(io_.signal);
   }
+  bool ReadsKinematics() const override { return false; }
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
     s[io_.sig] = io.x[0] * kDegToRad;  // D2 = DEGRAD(1,1,D2D)
   }
@@ -82,6 +83,7 @@ class RudderStep : public Actuator {
   RudderStep(double angle, double at, Ports ports) : angle_(angle), at_(at), io_(std::move(ports)) {}
   std::vector<ChannelSpec> SignalsWritten() const override { return {{io_.signal, "rad", 0.0}}; }
   void Connect(const ChannelMap& m) override { io_.sig = m.Signal(io_.signal); }
+  bool ReadsKinematics() const override { return false; }
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
     s[io_.sig] = io.T >= at_ ? angle_ : 0.0;
   }
@@ -105,6 +107,7 @@ class RudderRamp : public Actuator {
       : start_(start), rate_(rate), cap_(cap), io_(std::move(ports)) {}
   std::vector<ChannelSpec> SignalsWritten() const override { return {{io_.signal, "rad", 0.0}}; }
   void Connect(const ChannelMap& m) override { io_.sig = m.Signal(io_.signal); }
+  bool ReadsKinematics() const override { return false; }
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
     const double ramp = io.T > start_ ? io.T - start_ : 0.0;  // DSL RAMP(t0)
     double d = ramp * rate_ * kDegToRad;

@@ -21,6 +21,7 @@ class TunnelThruster : public Actuator {
   std::vector<StateSpec> States() const override { return {{"thrust_percent", 0.0, "%"}}; }
   std::vector<ChannelSpec> CommandsRead() const override { return {{command_, "%", 0.0}}; }
   void Connect(const ChannelMap& m) override { cmd_ = m.Command(command_); }
+  bool ReadsKinematics() const override { return false; }
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
     const double Y = tmax_ * io.x[0] / 100.0;
     s.Y += Y / fu_;

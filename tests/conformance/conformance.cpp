@@ -202,6 +202,34 @@ std::string ExpectNamedOrFinite(F f, const CheckContext& c, const std::string& c
   return "";
 }
 
+// An actuator that declares ReadsKinematics() false: its outputs and derivatives with every
+// kinematic quantity NaN are bitwise those with the vessel's kinematics at rest (any
+// arithmetic on a NaN gives NaN), or why not.
+std::string KinematicsUnread(const Actuator& a, const CheckContext& c, const double* x, std::size_t n,
+                             RunMemory* mem, const Commands& cmd, const Kinematics& kin,
+                             const VesselSignals& sig) {
+  const Kinematics nan_kin{kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
+  VesselSignals s1 = sig, s2 = sig;
+  std::vector<double> d1(n, 0.0), d2(n, 0.0);
+  try {
+    const ActuatorIO real{1.0, x, mem, cmd, kin}, nan{1.0, x, mem, cmd, nan_kin};
+    a.Outputs(real, s1);
+    a.Derivatives(real, s1, d1.data());
+    a.Outputs(nan, s2);
+    a.Derivatives(nan, s2, d2.data());
+  } catch (const std::exception& e) {
+    return c.Describe() + " declares ReadsKinematics() false; with NaN kinematics: " + e.what();
+  }
+  const bool same_signals =
+      s1.v.size() == s2.v.size() && SameBits(s1.v, s2.v) && std::memcmp(&s1.X, &s2.X, sizeof(double)) == 0 &&
+      std::memcmp(&s1.Y, &s2.Y, sizeof(double)) == 0 && std::memcmp(&s1.N, &s2.N, sizeof(double)) == 0 &&
+      std::memcmp(&s1.K, &s2.K, sizeof(double)) == 0;
+  if (!same_signals || !SameBits(d1, d2))
+    return c.Describe() + " declares ReadsKinematics() false, but its " +
+           (same_signals ? "derivatives" : "outputs") + " change when its kinematics are NaN";
+  return "";
+}
+
 WorldView WithNanSpeed(const WorldView& w, std::size_t vessel) {
   WorldView out = w;
   out.vessels[vessel].kin.u = kNaN;
@@ -425,7 +453,7 @@ std::string NanInputsNamed(const Subject& s) {
             },
             c, st, "NaN " + st));
       }
-      {  // NaN kinematics (what its derivatives see of the vessel)
+      if (slot.model->ReadsKinematics()) {  // NaN kinematics (what its derivatives see of the vessel)
         Kinematics k = d->kin[vi];
         k.u = kNaN;
         fails.push_back(ExpectNamed(
@@ -435,6 +463,10 @@ std::string NanInputsNamed(const Subject& s) {
                   dx.data() + slot.states.offset);
             },
             c, "kinematics u", "NaN kinematics u"));
+      } else {
+        fails.push_back(KinematicsUnread(*slot.model, c, x0.data() + slot.states.offset,
+                                         slot.states.specs.size(), mem, d->cmd[vi], d->kin[vi],
+                                         d->signals[vi]));
       }
       for (const auto& cs : slot.model->CommandsRead()) {
         const std::size_t k = v.layout.CommandIndex(cs.name);

@@ -62,6 +62,22 @@ TEST(ConformanceProof, HiddenMutableStateFailsTwoRunsIdentical) {
   EXPECT_EQ(helmsman_conformance::NanInputsNamed(s), "");
 }
 
+// An actuator that reads io.kin.u but declares ReadsKinematics() false: Simulate() would
+// leave its kinematics stale in the integrator's stages. Check 5 gives it NaN kinematics
+// and finds that its derivative changed (lagged_u' = u - lagged_u: 1 - 1 = 0 at rest, NaN
+// with NaN kinematics). The honest rudder_servo beside it passes.
+TEST(ConformanceProof, FalseReadsKinematicsDeclarationFailsNanInputsNamed) {
+  Work w;
+  Subject s;
+  ASSERT_EQ(
+      helmsman_conformance::Build(BadType("kinematics_liar"), HELMSMAN_SOURCE_DIR, BadHost(), w.dir.str(), s),
+      "");
+  EXPECT_EQ(helmsman_conformance::NanInputsNamed(s),
+            "vessel 'A', actuator 'kinematics_liar' (type kinematics_liar) declares ReadsKinematics() false, "
+            "but its derivatives change when its kinematics are NaN");
+  EXPECT_EQ(helmsman_conformance::FiniteDerivatives(s), "");
+}
+
 TEST(ConformanceProof, NanFromFiniteInputsFailsAtThePerturbedState) {
   Work w;
   Subject s;

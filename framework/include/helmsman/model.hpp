@@ -249,6 +249,14 @@ class Actuator {
     (void)s;
     (void)dxdT;
   }
+  // Whether Outputs() or Derivatives() read io.kin. An actuator that reads only T, its
+  // states, commands, memory and signals returns false. When no actuator of a vessel reads
+  // its kinematics and nothing else in an evaluation does (no continuous guidance, force
+  // model or interaction: the integrator's stages of most runs), Simulate() does not compute
+  // that vessel's kinematics (io.kin then holds those of an earlier evaluation). The
+  // conformance suite checks the declaration: with NaN kinematics such an actuator's outputs
+  // and derivatives must be bitwise unchanged. The default, true, is always correct.
+  virtual bool ReadsKinematics() const { return true; }
   // Once after each accepted integration step (delay lines, start-up switches).
   virtual void EndStep(const ActuatorIO& io) const { (void)io; }
   // Extra recorded values, beside its states.

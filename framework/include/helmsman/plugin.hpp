@@ -26,8 +26,8 @@
 #include "helmsman/optim.hpp"
 
 // 3: declared command and signal channels; 4: Event::ActiveFrom/ActiveTo and
-// Sensor/Monitor/GuidanceLaw::ReadsStatesOnly (the vtables grew).
-#define HELMSMAN_PLUGIN_ABI_VERSION 4
+// Sensor/Monitor/GuidanceLaw::ReadsStatesOnly (the vtables grew); 5: Actuator::ReadsKinematics.
+#define HELMSMAN_PLUGIN_ABI_VERSION 5
 
 #define HELMSMAN_STR2(x) #x
 #define HELMSMAN_STR(x) HELMSMAN_STR2(x)

@@ -5,6 +5,11 @@ hidden_state_rudder:
     - name: A
       hull: ../../../hulls/mariner/mariner.yaml
       actuators: [{type: hidden_state_rudder}]
+kinematics_liar:
+  vessels:
+    - name: A
+      hull: ../../../hulls/mariner/mariner.yaml
+      actuators: [{type: rudder_servo}, {type: kinematics_liar}]
 nan_when_turning:
   vessels:
     - name: A

@@ -5,6 +5,8 @@
 //                        count into its output: a second run of one loaded scenario differs;
 //   nan_when_turning     a ForceModel whose force is sqrt(1e-4 - r^2): finite at rest
 //                        (r = 0), NaN once |r| > 0.01 (the perturbed state has r = -0.05);
+//   kinematics_liar      an Actuator whose state follows the vessel's surge speed (it reads
+//                        io.kin.u) but which declares ReadsKinematics() false;
 //   undocumented_monitor a Monitor without an entry in conformance.yaml.
 #include <cmath>
 
@@ -33,6 +35,16 @@ class HiddenStateRudder : public Actuator {
   mutable long calls_ = 0;
 };
 
+class KinematicsLiar : public Actuator {
+ public:
+  std::vector<StateSpec> States() const override { return {{"lagged_u", 1.0, "u1"}}; }
+  bool ReadsKinematics() const override { return false; }  // the defect
+  void Outputs(const ActuatorIO&, VesselSignals&) const override {}
+  void Derivatives(const ActuatorIO& io, const VesselSignals&, double* dx) const override {
+    dx[0] = io.kin.u - io.x[0];
+  }
+};
+
 class NanWhenTurning : public ForceModel {
  public:
   void Apply(double, const Kinematics& kin, const RunMemory*, VesselSignals& s) const override {
@@ -49,6 +61,8 @@ void Register(Registry& r) {
   r.Add<Actuator>("hidden_state_rudder", [](const ConfigNode&, const BuildContext&) {
     return std::make_unique<HiddenStateRudder>();
   });
+  r.Add<Actuator>("kinematics_liar",
+                  [](const ConfigNode&, const BuildContext&) { return std::make_unique<KinematicsLiar>(); });
   r.Add<ForceModel>("nan_when_turning", [](const ConfigNode&, const BuildContext&) {
     return std::make_unique<NanWhenTurning>();
   });

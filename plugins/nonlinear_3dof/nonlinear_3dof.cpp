@@ -185,11 +185,13 @@ void Expansion::CompileBlocks() {
     if (max_power_[j] > 3) return;  // the table would not fit in two registers
   const int places = 4 * width_;
   blocks_.resize(static_cast<std::size_t>((places + 7) / 8));
-  for (Block& b : blocks_)
+  for (Block& b : blocks_) {
+    b.n = 0;
     for (int l = 0; l < 8; ++l) {
       b.coeff[l] = -0.0;
       for (int k = 0; k < 4; ++k) b.factor[k][l] = 12;  // 1.0
     }
+  }
   int place[3] = {0, 0, 0};
   for (const Term& t : terms_) {
     const int at = 4 * place[t.force]++ + t.force;
@@ -199,6 +201,7 @@ void Expansion::CompileBlocks() {
     int n = 0;
     for (int j = 0; j < 4; ++j)
       if (pw[j] > 0) b.factor[n++][at % 8] = 4 * (pw[j] - 1) + j;
+    b.n = std::max(b.n, n);
   }
 #endif
 }
@@ -283,14 +286,16 @@ __attribute__((target("avx512f"))) std::array<double, 3> Expansion::ForcesAvx512
   const Block* b = blocks_.data();
   for (int i = 0; i < steps; i += 2, ++b) {
     __m512d v = _mm512_load_pd(b->coeff);
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < b->n; ++k)  // no multiplication by 1.0 past the block's factors
       v = _mm512_mul_pd(v, _mm512_permutex2var_pd(lo, _mm512_load_si512(b->factor[k]), hi));
     sum = _mm512_add_pd(sum, v);                                                                // step i
     if (i + 1 < steps) sum = _mm512_add_pd(sum, _mm512_maskz_shuffle_f64x2(0xFF, v, v, 0x4E));  // step i + 1
   }
-  alignas(64) double f[8];
-  _mm512_store_pd(f, sum);
-  return RigidBody(p, {f[0], f[1], f[2]});
+  // Lanes 0-2 taken from the register (a store and three loads would wait for the store).
+  const __m256d s4 = _mm512_maskz_extractf64x4_pd(0xFF, sum, 0);
+  const __m128d xy = _mm256_castpd256_pd128(s4);
+  return RigidBody(p, {_mm_cvtsd_f64(xy), _mm_cvtsd_f64(_mm_unpackhi_pd(xy, xy)),
+                       _mm_cvtsd_f64(_mm256_extractf128_pd(s4, 1))});
 }
 #else
 std::array<double, 3> Expansion::ForcesAvx512(const Primes& p, double d) const {

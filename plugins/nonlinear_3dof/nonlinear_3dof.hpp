@@ -95,10 +95,12 @@ class Expansion {
   // (0-3), their squares (4-7), their cubes (8-11) and 1.0 (12-15). Place 4 i + k holds term i
   // of force k (k = 3 and places past a shorter sum: -0.0 times 1.0, which adds nothing); each
   // block is 8 places, i.e. two steps of the three sums. Each place's value is its coefficient
-  // times four table entries, left to right (a missing factor is 1.0, which changes nothing).
+  // times its factors, left to right; a place with fewer factors than the block's `n` has
+  // 1.0 for the missing ones, which changes nothing (x * 1.0 == x for every x).
   struct alignas(64) Block {
     double coeff[8];
     std::int64_t factor[4][8];  // table indices, in the order u, v, r, d
+    int n;                      // the most factors of any place in the block (0-4)
   };
   std::vector<Block> blocks_;
 

@@ -235,6 +235,15 @@ def _title(summary, what):
     return "%s: %s" % (summary.get("scenario", "?"), what)
 
 
+def _set_title(ax, text):
+    """The axes title at y = 1.0 (plus the usual pad), given explicitly. That is where
+    matplotlib's automatic placement puts it when nothing is above the axes, as in every
+    figure here (tick labels bottom and left, tick marks inward); the automatic placement
+    measures the top of the x axis at every draw, 6-8 % of a figure's plotting time (the
+    60 report figures of `helmsman reproduce` came out pixel for pixel the same)."""
+    ax.set_title(text, y=1.0)
+
+
 class _MinorGrid(matplotlib.artist.Artist):
     """The minor grid and the minor tick marks of a linear axes (AutoMinorLocator, ticks
     pointing in on all four sides), drawn as two line collections per axis.
@@ -336,7 +345,7 @@ def _time_series_figure(columns, summary, series, ylabel, title):
         ax.plot(t, y, color="black", linestyle=_style(k), linewidth=1.2, label=label)
     ax.set_xlabel("time t (s)")
     ax.set_ylabel(ylabel)
-    ax.set_title(_title(summary, title))
+    _set_title(ax, _title(summary, title))
     _grid(ax)
     ax.legend(loc="best", frameon=True, edgecolor="black", fancybox=False)
     fig.tight_layout()
@@ -434,7 +443,7 @@ def plot_geographic(columns, summary, every=DEFAULT_EVERY_S):
     ax.margins(0.05)
     ax.set_xlabel("Y, east (ship lengths)")
     ax.set_ylabel("X, north (ship lengths)")
-    ax.set_title(_title(summary, "geographic plot"))
+    _set_title(ax, _title(summary, "geographic plot"))
     _grid(ax)
     ax.legend(loc="best", frameon=True, edgecolor="black", fancybox=False, fontsize=8)
     fig.tight_layout()
@@ -453,7 +462,7 @@ def plot_yaw(columns, summary):
         ax.plot(t, _col(columns, name, "psi_deg"), color="black", linestyle=_style(k),
                 linewidth=1.2, label=name)
     ax.set_ylabel("heading psi (deg)")
-    ax.set_title(_title(summary, "yaw angle"))
+    _set_title(ax, _title(summary, "yaw angle"))
     ax.legend(loc="best", frameon=True, edgecolor="black", fancybox=False)
     _grid(ax)
     if two:
@@ -536,7 +545,7 @@ def plot_separation(columns, summary):
             ax2.plot(t, columns["rel.%s.%s.ADY" % (a, b)], color="black",
                      linestyle=_style(k), linewidth=1.2, label=lab)
         axes = [ax1, ax2]
-        ax1.set_title(_title(summary, "relative position"))
+        _set_title(ax1, _title(summary, "relative position"))
     else:
         ref = separation_reference(columns, summary)
         if ref is None:
@@ -550,7 +559,7 @@ def plot_separation(columns, summary):
         ax0.set_ylabel("range R (ship lengths)")
         ax1.plot(t, adx, color="black", linewidth=1.2, label=lab)
         ax2.plot(t, ady, color="black", linewidth=1.2, label=lab)
-        ax0.set_title(_title(summary, "relative position (in %s axes)" % a))
+        _set_title(ax0, _title(summary, "relative position (in %s axes)" % a))
     ax1.set_ylabel("longitudinal DX (ship lengths)")
     ax2.set_ylabel("lateral DY (ship lengths)")
     for ax in axes:
@@ -602,7 +611,7 @@ def plot_relative_track(columns, summary, every=DEFAULT_EVERY_S):
     ax.margins(0.05)
     ax.set_xlabel("lateral DY, to %s's starboard (ship lengths)" % a)
     ax.set_ylabel("longitudinal DX, ahead of %s (ship lengths)" % a)
-    ax.set_title(_title(summary, "%s relative to %s" % (b, a)))
+    _set_title(ax, _title(summary, "%s relative to %s" % (b, a)))
     _grid(ax)
     ax.legend(loc="best", frameon=True, edgecolor="black", fancybox=False, fontsize=8)
     fig.tight_layout()
@@ -647,7 +656,7 @@ def plot_interaction(columns, summary):
             axm.plot(t, columns[comps["N"]], color="black", linestyle=_style(km),
                      linewidth=1.2, label="%s on %s: N'" % (model, vessel))
             km += 1
-    axf.set_title(_title(summary, "interaction force and moment"))
+    _set_title(axf, _title(summary, "interaction force and moment"))
     axf.set_ylabel("force Y' (nondimensional)")
     axm.set_ylabel("moment N' (nondimensional)")
     for ax, n in ((axf, kf), (axm, km)):

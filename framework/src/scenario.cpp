@@ -767,29 +767,22 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
     for (const Ev& e : events)
       if (Tn >= e.from && Tn < e.to) e.model->Apply(Tn, cmd);
   }
+  // Every evaluation starts from the defaults. Only a signal with a writer can differ from
+  // its default (components write the signals they declare), so only those are reset.
+  HELMSMAN_HOT_INLINE VesselSignals& ResetSignals(const Ves& v) const {
+    VesselSignals& s = *v.s;
+    s.X = s.Y = s.N = s.K = 0;
+    double* sig = s.v.data();
+    for (std::size_t k = 0; k < v.n_written; ++k) sig[v.written[k]] = v.defaults[v.written[k]];
+    return s;
+  }
   // Actuator outputs -> signals and kinematics of every vessel.
   HELMSMAN_HOT_INLINE void ActuatorPass(double Tn, const double* X) const {
     for (const Ves& v : ves) VesselActuatorPass(v, Tn, X);
   }
   // The same for one vessel (its actuators see only its own commands and kinematics).
-  // Without `kinematics` (nothing reads them: see Derivatives()), its kinematics are left
-  // as they are and the effective speed is not computed.
-  HELMSMAN_HOT_INLINE void VesselActuatorPass(const Ves& v, double Tn, const double* X,
-                                              bool kinematics = true) const {
-    VesselSignals& s = *v.s;
-    s.X = s.Y = s.N = s.K = 0;
-    // Every evaluation starts from the defaults. Only a signal with a writer can differ
-    // from its default (components write the signals they declare), so only those are reset.
-    double* sig = s.v.data();
-    for (std::size_t k = 0; k < v.n_written; ++k) sig[v.written[k]] = v.defaults[v.written[k]];
-    if (!kinematics) {
-      for (const Act* a = v.a0; a != v.a1; ++a) {
-        a->io.T = Tn;
-        a->io.x = X + a->x;
-        a->model->Outputs(a->io, s);
-      }
-      return;
-    }
+  HELMSMAN_HOT_INLINE void VesselActuatorPass(const Ves& v, double Tn, const double* X) const {
+    VesselSignals& s = ResetSignals(v);
     const double* hx = X + v.x;
     Kinematics& k = *v.k;
     k = Kinematics{hx[0], hx[1], hx[2], hx[3], hx[4], hx[5]};
@@ -802,6 +795,16 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
     // held up by a partial store.
     const double u = v.hull->EffectiveSpeed(hx, s);
     k = Kinematics{hx[0], hx[1], hx[2], u, hx[4], hx[5]};
+  }
+  // The actuator outputs of one vessel without its kinematics (none of its actuators reads
+  // them, and nothing else does here: see Derivatives()); they keep earlier values.
+  HELMSMAN_HOT_INLINE void VesselOutputsOnly(const Ves& v, double Tn, const double* X) const {
+    VesselSignals& s = ResetSignals(v);
+    for (const Act* a = v.a0; a != v.a1; ++a) {
+      a->io.T = Tn;
+      a->io.x = X + a->x;
+      a->model->Outputs(a->io, s);
+    }
   }
   // Force models (with the effective speed after them), then interaction forces.
   HELMSMAN_HOT_INLINE void ForcesAndInteractions(double Tn, const double* X) const {
@@ -995,7 +998,10 @@ void ScenarioData::Derivatives(double Tn, const std::vector<double>& xs, std::ve
     p.CopyHeld();
     p.ApplyEvents(Tn, cmd);
     for (const Plan::Ves& v : p.ves) {
-      p.VesselActuatorPass(v, Tn, xs.data(), v.kinematics);
+      if (v.kinematics)
+        p.VesselActuatorPass(v, Tn, xs.data());
+      else
+        p.VesselOutputsOnly(v, Tn, xs.data());
       p.VesselStateDerivatives(v, Tn, xs.data(), dx.data());
     }
     return;

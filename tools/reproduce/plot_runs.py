@@ -58,25 +58,9 @@ def plot_optim(out_dir):
         sys.argv = argv
 
 
-def fast_png():
-    """PNGs with zlib level 1 instead of Pillow's 6: the same pixels, about 20 % larger files,
-    a tenth of the plotting time saved (matplotlib writes through matplotlib.image.imsave)."""
-    import matplotlib.image as mimage
-
-    imsave = mimage.imsave
-
-    def imsave_fast(*args, **kwargs):
-        pil_kwargs = dict(kwargs.pop("pil_kwargs", None) or {})
-        pil_kwargs.setdefault("compress_level", 1)
-        return imsave(*args, pil_kwargs=pil_kwargs, **kwargs)
-
-    mimage.imsave = imsave_fast
-
-
 def main():
     try:  # at once: the import overlaps the computing of the first runs
         import helmsman_plot  # noqa: F401
-        fast_png()
     except ImportError:
         pass  # reported by the first request
     for line in sys.stdin:

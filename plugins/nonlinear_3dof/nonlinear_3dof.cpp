@@ -268,7 +268,8 @@ std::array<double, 3> Expansion::Forces(const Primes& p, double d) const {
 
 #ifdef HELMSMAN_NONLINEAR_AVX512
 // The arithmetic of ForcesPortable(), eight places at a time: x^2 = x x, x^3 = x^2 x, each
-// place  ((((coeff f0) f1) f2) f3)  with the missing factors 1.0, and the sums X, Y, N as the
+// place  ((coeff f0) f1) ...  up to the block's n factors (a place with fewer has 1.0 for the
+// missing ones), and the sums X, Y, N as the
 // lanes 0-2 of one 4-lane accumulator, from 0 and in the hull file's order. (The build has
 // -ffp-contract=off: no product and sum are fused into one multiply-add.)
 __attribute__((target("avx512f"))) std::array<double, 3> Expansion::ForcesAvx512(const Primes& p,

@@ -748,6 +748,9 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   std::vector<std::size_t> continuous_laws;  // the guidance laws with a continuous part
   bool continuous = false, any_forces = false;
   bool separate = false;  // !continuous && !any_forces && inters.empty() (Derivatives())
+  // StageDerivatives(): the T at which cmd holds held + events, NaN when it may not (Derivatives,
+  // EvaluateOutputs and ForgetStageCommands() set it NaN).
+  mutable double stage_cmd_T = std::numeric_limits<double>::quiet_NaN();
 
   // EvaluateOutputs() of `d` (defined below).
   void Evaluate(ScenarioData& d, double Tn, const std::vector<double>& xs) const;
@@ -800,7 +803,7 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   // them, and nothing else does here: see Derivatives()); they keep earlier values.
   HELMSMAN_HOT_INLINE void VesselOutputsOnly(const Ves& v, double Tn, const double* X) const {
     VesselSignals& s = ResetSignals(v);
-    for (const Act* a = v.a0; a != v.a1; ++a) {
+    for (const Act *a = v.a0, *const a1 = v.a1; a != a1; ++a) {
       a->io.T = Tn;
       a->io.x = X + a->x;
       a->model->Outputs(a->io, s);
@@ -836,7 +839,23 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   HELMSMAN_HOT_INLINE void StateDerivatives(double Tn, const double* X, double* D) const {
     for (const Ves& v : ves) VesselStateDerivatives(v, Tn, X, D);
   }
-  HELMSMAN_HOT_INLINE void VesselStateDerivatives(const Ves& v, double Tn, const double* X, double* D) const {
+  // Without continuous guidance, force models or interactions (`separate`), each vessel's
+  // derivatives depend on its own outputs alone, so each vessel is evaluated in one pass
+  // (Evaluate's order). Its kinematics are read by its actuators alone, if by anything (the
+  // hull has the states and signals), so they are computed only when one of them reads them.
+  HELMSMAN_HOT_INLINE void SeparateVessels(double Tn, const double* X, double* D) const {
+    for (const Ves& v : ves) {
+      if (v.kinematics)
+        VesselActuatorPass(v, Tn, X);
+      else
+        VesselOutputsOnly(v, Tn, X);
+      HullDerivatives(v, Tn, X, D);
+      // The actuators' io.T and io.x are those the pass above set.
+      const VesselSignals& s = *v.s;
+      for (const Act *a = v.a0, *const a1 = v.a1; a != a1; ++a) a->model->Derivatives(a->io, s, D + a->x);
+    }
+  }
+  HELMSMAN_HOT_INLINE void HullDerivatives(const Ves& v, double Tn, const double* X, double* D) const {
     double* hd = D + v.x;
     v.hull->Derivatives(Tn, X + v.x, *v.s, hd);
     if (v.scaled) {
@@ -844,6 +863,9 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
       // rates per scenario T: dT_own/dT = time_ratio, x = x_own * length_ratio.
       for (std::size_t k = 0; k < v.hull_states; ++k) hd[k] *= k < 2 ? v.pos_scale : v.rate_scale;
     }
+  }
+  HELMSMAN_HOT_INLINE void VesselStateDerivatives(const Ves& v, double Tn, const double* X, double* D) const {
+    HullDerivatives(v, Tn, X, D);
     for (const Act* a = v.a0; a != v.a1; ++a) {
       a->io.T = Tn;
       a->io.x = X + a->x;
@@ -977,6 +999,7 @@ void ScenarioData::ActuatorOutputs(double Tn, const std::vector<double>& xs) {
 }
 
 void ScenarioData::EvaluateOutputs(double Tn, const std::vector<double>& xs) {
+  plan_->stage_cmd_T = std::numeric_limits<double>::quiet_NaN();
   plan_->Evaluate(*this, Tn, xs);
 }
 
@@ -990,25 +1013,36 @@ void ScenarioData::Measure(const WorldView& w) {
 
 void ScenarioData::Derivatives(double Tn, const std::vector<double>& xs, std::vector<double>& dx) {
   const Plan& p = *plan_;
+  p.stage_cmd_T = std::numeric_limits<double>::quiet_NaN();
   if (p.separate) {
-    // No continuous guidance, force model or interaction: each vessel's derivatives depend
-    // on its own outputs alone, so each vessel is evaluated in one pass (Evaluate's order).
-    // Its kinematics are read by its actuators alone, if by anything (the hull has the
-    // states and signals), so they are computed only when one of them reads them.
     p.CopyHeld();
     p.ApplyEvents(Tn, cmd);
-    for (const Plan::Ves& v : p.ves) {
-      if (v.kinematics)
-        p.VesselActuatorPass(v, Tn, xs.data());
-      else
-        p.VesselOutputsOnly(v, Tn, xs.data());
-      p.VesselStateDerivatives(v, Tn, xs.data(), dx.data());
-    }
+    p.SeparateVessels(Tn, xs.data(), dx.data());
     return;
   }
   p.Evaluate(*this, Tn, xs);
   p.StateDerivatives(Tn, xs.data(), dx.data());
 }
+
+void ScenarioData::StageDerivatives(double Tn, const std::vector<double>& xs, std::vector<double>& dx) {
+  const Plan& p = *plan_;
+  if (p.separate) {
+    // The commands are held + events at Tn, a function of Tn alone while held is unchanged:
+    // those of the last call are kept for the same Tn (RK4's second and third stages, and
+    // usually a step's first stage after the last one of the step before).
+    if (!(Tn == p.stage_cmd_T)) {
+      p.CopyHeld();
+      p.ApplyEvents(Tn, cmd);
+      p.stage_cmd_T = Tn;
+    }
+    p.SeparateVessels(Tn, xs.data(), dx.data());
+    return;
+  }
+  p.Evaluate(*this, Tn, xs);
+  p.StateDerivatives(Tn, xs.data(), dx.data());
+}
+
+void ScenarioData::ForgetStageCommands() { plan_->stage_cmd_T = std::numeric_limits<double>::quiet_NaN(); }
 
 void ScenarioData::DerivativesFromOutputs(double Tn, const std::vector<double>& xs, std::vector<double>& dx) {
   plan_->StateDerivatives(Tn, xs.data(), dx.data());

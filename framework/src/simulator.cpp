@@ -353,10 +353,11 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
     if (first && valid)
       d.DerivativesFromOutputs(T, x, dx);
     else
-      d.Derivatives(T, x, dx);
+      d.StageDerivatives(T, x, dx);
   };
   StepWork work;
   RunResult res;
+  d.ForgetStageCommands();  // the caller may have set held or cmd
   try {
     for (d.step = 0;; ++d.step) {
       d.T = d.step * h;
@@ -405,6 +406,7 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
           changed = changed || continuous[g];  // its continuous part reads the memory just updated
         }
         if (sampled) {
+          d.ForgetStageCommands();  // guidance wrote the held commands
           for (std::size_t i = 0; i < vs.size(); ++i) {
             if (SameCommands(d.held[i], held_before[i])) continue;
             changed = true;
@@ -438,7 +440,7 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
       // NaN, Inf or blow-up: |x| <= limit is false for all three (with the limit capped at
       // the largest double, so that an infinite limit still catches Inf).
       bool bad = false;
-      for (double xk : d.x) bad = bad || !(std::fabs(xk) <= blowup);
+      for (double xk : d.x) bad |= !(std::fabs(xk) <= blowup);  // no early exit: no branch per state
       for (std::size_t k = 0; bad && k < d.x.size(); ++k) {
         if (!std::isfinite(d.x[k]) || std::fabs(d.x[k]) > ic.blowup_limit) {
           std::ostringstream os;

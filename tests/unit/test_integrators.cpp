@@ -168,6 +168,57 @@ TEST(Events, PulseWindowAndTheCommandsAroundIt) {
   }
 }
 
+// StageDerivatives() (Simulate's stages) keeps the commands of its last call for the same T
+// and recomputes them for any other T: in the same order of calls, it must give bitwise the
+// derivatives and commands of Derivatives(), across the pulse's edges, at a T repeated as
+// RK4's second and third stages are, and after the held command changes (with
+// ForgetStageCommands(), as Simulate() calls it after a guidance sample). Without the
+// forgetting, the same T keeps the commands it had: the test shows what the call is for.
+TEST(Events, StageDerivativesKeepCommandsOnlyForTheSameT) {
+  TempDir dir;
+  const std::string path = dir / "pulse.yaml";
+  WriteFile(
+      path,
+      "scenario: pulse\ntime: {integrator: rk4, dt_T: 0.04, t_end_T: 1.0}\nvessels:\n"
+      "  - name: A\n    hull: \"" +
+          SourcePath("hulls/mariner/mariner.yaml") +
+          "\"\n    commands: {rudder_deg: 10.0}\n    actuators:\n      - {type: rudder_servo}\n"
+          "events:\n"
+          "  - {type: command_pulse, vessel: A, command: rudder_deg, value: -10, from_T: 0.5, to_T: 0.75}\n");
+  auto s = helmsman::Scenario::Load(path, Host());
+  auto stage = s->AllocateData();
+  auto fresh = s->AllocateData();
+  std::vector<double> x = stage->x;
+  x[6] = 3.0;  // the servo's angle, away from every command: its derivative shows the command
+  std::vector<double> a(s->state_size()), b(s->state_size());
+  // (T, the command Derivatives gives there): the same T twice, an edge, back before it.
+  const double cases[][2] = {{0.25, 10.0}, {0.5, -10.0}, {0.5, -10.0}, {0.74, -10.0},
+                             {0.75, 10.0}, {0.75, 10.0}, {0.25, 10.0}};
+  for (const auto& c : cases) {
+    stage->StageDerivatives(c[0], x, a);
+    fresh->Derivatives(c[0], x, b);
+    EXPECT_EQ(stage->cmd[0][0], c[1]) << "T = " << c[0];
+    EXPECT_EQ(fresh->cmd[0][0], c[1]) << "T = " << c[0];
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0) << "T = " << c[0];
+  }
+  // A new held command, at the T of the last call: kept without the forgetting...
+  stage->held[0][0] = 20.0;
+  fresh->held[0][0] = 20.0;
+  stage->StageDerivatives(0.25, x, a);
+  EXPECT_EQ(stage->cmd[0][0], 10.0);
+  // ...and taken with it, as Derivatives() takes it.
+  stage->ForgetStageCommands();
+  stage->StageDerivatives(0.25, x, a);
+  fresh->Derivatives(0.25, x, b);
+  EXPECT_EQ(stage->cmd[0][0], 20.0);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+  // Derivatives() forgets them too: a stage call after it recomputes.
+  stage->held[0][0] = 15.0;
+  stage->Derivatives(0.3, x, b);
+  stage->StageDerivatives(0.25, x, a);
+  EXPECT_EQ(stage->cmd[0][0], 15.0);
+}
+
 // Readers that read only the vessels' states (ReadsStatesOnly, model.hpp) let Simulate()
 // skip the evaluation at T_k of a step it does not record. Skipping must change no number:
 // a run without a recorder (the evaluation at T_k skipped at every step but the last) ends

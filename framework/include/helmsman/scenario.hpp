@@ -196,6 +196,13 @@ class ScenarioData {
   // The hull and actuator derivatives from the outputs of the last EvaluateOutputs(T, x):
   // Derivatives(T, x, dxdT) is EvaluateOutputs(T, x) followed by this.
   void DerivativesFromOutputs(double T, const std::vector<double>& x, std::vector<double>& dxdT);
+  // Simulate()'s integrator stages: Derivatives(T, x, dxdT), except that without continuous
+  // guidance, force models or interactions, the commands (held + events at T) of the last
+  // StageDerivatives() call are used again when T is the same (bitwise). Call
+  // ForgetStageCommands() after changing `held` or `cmd`; Derivatives() and EvaluateOutputs()
+  // forget them too.
+  void StageDerivatives(double T, const std::vector<double>& x, std::vector<double>& dxdT);
+  void ForgetStageCommands();
 
  private:
   void ActuatorOutputs(double T, const std::vector<double>& x);

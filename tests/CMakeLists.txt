@@ -71,7 +71,8 @@ helmsman_add_test(helmsman_unit_tests unit
   unit/test_robustness.cpp
   unit/test_json.cpp
   ${CMAKE_SOURCE_DIR}/plugins/linear_3dof/linear_3dof.cpp)
-target_include_directories(helmsman_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/linear_3dof)
+target_include_directories(helmsman_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/linear_3dof
+                           ${CMAKE_SOURCE_DIR}/plugins/rudder_servo)
 
 helmsman_add_test(helmsman_plugin_loading_tests plugin_loading
   plugin_loading/test_plugin_loading.cpp)

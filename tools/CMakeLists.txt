@@ -15,6 +15,8 @@ set_target_properties(helmsman_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(helmsman_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/optimize
                            ${CMAKE_CURRENT_SOURCE_DIR}/fit ${CMAKE_CURRENT_SOURCE_DIR}/manoeuvre
                            ${CMAKE_CURRENT_SOURCE_DIR}/sweep ${CMAKE_CURRENT_SOURCE_DIR}/reproduce)
+# manoeuvre/ reads the hull's rudder joint as the steering actuators do (plugins/rudder_servo).
+target_include_directories(helmsman_app PRIVATE ${CMAKE_SOURCE_DIR}/plugins/rudder_servo)
 target_link_libraries(helmsman_app PUBLIC helmsman_core Boost::filesystem Threads::Threads)
 target_compile_definitions(helmsman_app PRIVATE HELMSMAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The names of the libraries it replaces (tests/, python/, tests/fuzz/ and tests/bench/ link them).

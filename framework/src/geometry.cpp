@@ -17,7 +17,6 @@ namespace helmsman {
 namespace {
 
 constexpr double kFt = 0.3048;
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 // Captures urdfdom's console_bridge messages instead of letting them print.
 class CaptureHandler : public console_bridge::OutputHandler {
@@ -82,38 +81,52 @@ double Positive(const std::string& file, const TiXmlElement* e, const char* name
   return d;
 }
 
-// The rudder_joint's <limit>, checked before urdfdom (which gives no positions): the stops
-// must lie on both sides of amidships and the rate must be positive, else the servo runs the
-// rudder the wrong way.
-void CheckRudderLimit(const std::string& file, const TiXmlElement* robot) {
+// An element as written, with positions.
+XmlElement ToXmlElement(const std::string& file, const TiXmlElement* e) {
+  XmlElement x;
+  x.name = e->ValueStr();
+  x.where = Where(file, e);
+  for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next())
+    x.attributes[a->Name()] = XmlElement::Attribute{a->ValueStr(), Where(file, a)};
+  return x;
+}
+
+// Every revolute and prismatic joint's <limit>, checked as URDF before urdfdom (which gives
+// no positions): present, finite numbers, lower <= upper, velocity and effort >= 0. Returns,
+// by joint name, the position of the <joint> and its <limit> element.
+std::map<std::string, std::pair<std::string, XmlElement>> CheckJointLimits(const std::string& file,
+                                                                           const TiXmlElement* robot) {
+  std::map<std::string, std::pair<std::string, XmlElement>> out;
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const char* name = j->Attribute("name");
-    if (!name || std::strcmp(name, "rudder_joint") != 0) continue;
+    const char* type = j->Attribute("type");
+    if (!name || !type || (std::strcmp(type, "revolute") != 0 && std::strcmp(type, "prismatic") != 0))
+      continue;
     const TiXmlElement* limit = j->FirstChildElement("limit");
     if (!limit)
       throw ConfigError(
-          Where(file, j) +
-          ": error: rudder_joint: no <limit>; add <limit lower=\"...\" upper=\"...\" "
-          "velocity=\"...\" effort=\"...\"/> with lower < 0 < upper (rad) and 0 < velocity (rad/s)");
-    const std::string label = "rudder_joint.limit";
-    const std::string allowed = "allowed: lower < 0 < upper (the stops, rad)";
-    const double lower = Attr(file, limit, "lower", label);
-    const double upper = Attr(file, limit, "upper", label);
+          Where(file, j) + ": error: " + name +
+          ": no <limit>; add <limit lower=\"...\" upper=\"...\" velocity=\"...\" effort=\"...\"/> "
+          "(URDF: a " +
+          type + " joint has one)");
+    const std::string label = std::string(name) + ".limit";
+    const double lower = limit->Attribute("lower") ? Attr(file, limit, "lower", label) : 0.0;
+    const double upper = limit->Attribute("upper") ? Attr(file, limit, "upper", label) : 0.0;
     const double velocity = Attr(file, limit, "velocity", label);
-    if (!(lower < upper))
+    const double effort = Attr(file, limit, "effort", label);
+    if (!(lower <= upper))
       throw ConfigError(Where(file, limit) + ": error: " + label + ": lower " + limit->Attribute("lower") +
-                        " is not below upper " + limit->Attribute("upper") + " (the stops are inverted); " +
-                        allowed);
-    if (!(lower < 0))
-      throw ConfigError(AttrError(file, limit, label, "lower") + "value " + limit->Attribute("lower") +
-                        " is not < 0; " + allowed);
-    if (!(upper > 0))
-      throw ConfigError(AttrError(file, limit, label, "upper") + "value " + limit->Attribute("upper") +
-                        " is not > 0; " + allowed);
-    if (!(velocity > 0))
+                        " is above upper " + limit->Attribute("upper") +
+                        " (the limits are inverted); allowed: lower <= upper");
+    if (!(velocity >= 0))
       throw ConfigError(AttrError(file, limit, label, "velocity") + "value " + limit->Attribute("velocity") +
-                        " is not > 0; allowed: 0 < velocity (the maximum rudder rate, rad/s)");
+                        " is negative; allowed: 0 <= velocity (the joint's maximum speed)");
+    if (!(effort >= 0))
+      throw ConfigError(AttrError(file, limit, label, "effort") + "value " + limit->Attribute("effort") +
+                        " is negative; allowed: 0 <= effort (the joint's maximum effort)");
+    out[name] = {Where(file, j), ToXmlElement(file, limit)};
   }
+  return out;
 }
 
 // "file:line:col" of byte `at` of `text` (1-based; columns count characters, a tab as one,
@@ -217,6 +230,36 @@ double HullGeometry::FrameSpacingL(const std::string& a, const std::string& b) c
   return std::fabs(ia->second.x_m - ib->second.x_m) / (length_ft * kFt);
 }
 
+const JointLimit* HullGeometry::Joint(const std::string& name) const {
+  const auto i = joints.find(name);
+  return i == joints.end() ? nullptr : &i->second;
+}
+
+const XmlElement* HullGeometry::Extension(const std::string& name) const {
+  const auto i = extensions.find(name);
+  return i == extensions.end() ? nullptr : &i->second;
+}
+
+std::string XmlElement::ErrorAt(const std::string& attribute, const std::string& label) const {
+  const auto i = attributes.find(attribute);
+  return (i == attributes.end() ? where : i->second.where) + ": error: " + (label.empty() ? name : label) +
+         "." + attribute + ": ";
+}
+
+double XmlElement::Number(const std::string& attribute, const std::string& label) const {
+  const auto i = attributes.find(attribute);
+  if (i == attributes.end())
+    throw ConfigError(where + ": error: " + (label.empty() ? name : label) + ": attribute '" + attribute +
+                      "' is missing; add " + attribute + "=\"...\"");
+  const std::string& v = i->second.value;
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(d))
+    throw ConfigError(ErrorAt(attribute, label) + "'" + v +
+                      "' is not a finite number; write a decimal number");
+  return d;
+}
+
 HullGeometry LoadHullGeometry(const std::string& path) {
   HullGeometry g;
   g.urdf_file = path;
@@ -252,7 +295,7 @@ HullGeometry LoadHullGeometry(const std::string& path) {
                       ": error: " + (root ? root->ValueStr() : std::string("(document)")) +
                       ": no <robot> element; a URDF has one <robot name=\"...\"> root element");
   }
-  CheckRudderLimit(path, robot);
+  const auto limits = CheckJointLimits(path, robot);
 
   // 2. urdfdom: links, joints, limits.
   urdf::ModelInterfaceSharedPtr model;
@@ -279,20 +322,19 @@ HullGeometry LoadHullGeometry(const std::string& path) {
     const auto& j = kv.second;
     if (j->parent_link_name != "base_link") continue;
     const auto& p = j->parent_to_joint_origin_transform.position;
-    if (j->type == urdf::Joint::FIXED) {
-      g.frames[j->child_link_name] = Frame{p.x, p.y, p.z};
-    }
-    if (j->name == "rudder_joint") {
-      // CheckRudderLimit has checked the <limit> element's values.
-      if (!j->limits)
-        throw ConfigError(path +
-                          ": error: rudder_joint: no <limit>; add <limit lower upper velocity effort>");
-      g.has_rudder = true;
-      g.rudder_lower_rad = j->limits->lower;
-      g.rudder_upper_rad = j->limits->upper;
-      g.rudder_max_rate_rad_s = j->limits->velocity;
-      g.frames["rudder"] = Frame{p.x, p.y, p.z};
-    }
+    g.frames[j->child_link_name] = Frame{p.x, p.y, p.z};
+    const bool limited = j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::PRISMATIC;
+    const auto l = limits.find(j->name);
+    if (!limited || !j->limits || l == limits.end()) continue;  // CheckJointLimits saw every one
+    JointLimit& jl = g.joints[j->name];
+    jl.type = j->type == urdf::Joint::REVOLUTE ? "revolute" : "prismatic";
+    jl.lower = j->limits->lower;
+    jl.upper = j->limits->upper;
+    jl.velocity = j->limits->velocity;
+    jl.effort = j->limits->effort;
+    jl.origin = Frame{p.x, p.y, p.z};
+    jl.where = l->second.first;
+    jl.limit = l->second.second;
   }
 
   // 3. Extension elements, with positions.
@@ -307,23 +349,13 @@ HullGeometry LoadHullGeometry(const std::string& path) {
   g.draft_ft = Positive(path, part, "draft_ft", "allowed: a draft in feet > 0");
   g.displacement_lt = Attr(path, part, "displacement_lt");
   g.block_coefficient = Attr(path, part, "block_coefficient");
-  if (const TiXmlElement* rs = robot->FirstChildElement("helmsman:rudder_servo")) {
-    g.rudder_error_limit_deg =
-        Positive(path, rs, "error_limit_deg", "allowed: a maximum error input in degrees > 0");
-    if (rs->Attribute("max_rate_deg_s")) {
-      const double rate = Attr(path, rs, "max_rate_deg_s");
-      const std::string at = AttrError(path, rs, rs->ValueStr(), "max_rate_deg_s");
-      if (!g.has_rudder)
-        throw ConfigError(
-            at + FormatNumber(rate, 10) +
-            " deg/s has no rudder_joint <limit velocity> to agree with (the URDF has "
-            "no joint 'rudder_joint' on base_link); add the rudder_joint or drop the attribute");
-      const double joint = g.rudder_max_rate_rad_s * kRadToDeg;
-      if (std::fabs(rate - joint) > 1e-6 * std::max(1.0, joint))
-        throw ConfigError(at + FormatNumber(rate, 10) +
-                          " deg/s disagrees with rudder_joint <limit velocity> (" + FormatNumber(joint, 10) +
-                          " deg/s); make them equal or drop the attribute");
-    }
+  for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string& name = e->ValueStr();
+    if (name.compare(0, 9, "helmsman:") != 0 || name == "helmsman:particulars") continue;
+    if (g.extensions.count(name))
+      throw ConfigError(Where(path, e) + ": error: " + name + ": the element is given twice (first at " +
+                        g.extensions[name].where + "); give it once");
+    g.extensions[name] = ToXmlElement(path, e);
   }
   return g;
 }

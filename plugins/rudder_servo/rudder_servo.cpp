@@ -9,6 +9,7 @@
 #include "helmsman/config.hpp"
 #include "helmsman/plugin.hpp"
 #include "helmsman/units.hpp"
+#include "rudder_joint.hpp"
 
 namespace helmsman::rudder {
 
@@ -58,11 +59,12 @@ class RudderServo : public Actuator {
 };
 
 std::unique_ptr<Actuator> MakeServo(const ConfigNode& p, const BuildContext& ctx) {
-  const HullGeometry& g = ctx.hull->geometry();
-  const double urdf_stops =
-      g.has_rudder ? std::min(-g.rudder_lower_rad, g.rudder_upper_rad) * kRadToDeg : 30.0;
-  const double urdf_rate = g.has_rudder ? g.rudder_max_rate_rad_s * kRadToDeg : 2.0;
-  const double urdf_emax = g.rudder_error_limit_deg > 0 ? g.rudder_error_limit_deg : 7.0;
+  // Defaults: the URDF's rudder joint (`joint:`, default rudder_joint) and its
+  // <helmsman:rudder_servo>, else the thesis's 30 deg, 2 deg/s and 7 deg (seed lines 365-381).
+  const RudderJoint j = ReadRudderJoint(ctx.hull->geometry(), p);
+  const double urdf_stops = j.found ? j.stops_deg : 30.0;
+  const double urdf_rate = j.found ? j.max_rate_deg_s : 2.0;
+  const double urdf_emax = j.error_limit_deg > 0 ? j.error_limit_deg : 7.0;
   const double stops = p.Number("stops_deg", urdf_stops, 1e-6, 90.0);
   const double emax = p.Number("error_limit_deg", urdf_emax, 1e-6, 90.0);
   const double rate = p.Number("max_rate_deg_s", urdf_rate, 1e-6, 100.0);

@@ -8,6 +8,7 @@
 #include "helmsman/config.hpp"
 #include "helmsman/plugin.hpp"
 #include "helmsman/units.hpp"
+#include "rudder_joint.hpp"  // plugins/rudder_servo
 
 namespace helmsman::steering {
 namespace {
@@ -46,15 +47,17 @@ class SteeringMachine : public Actuator {
 // rate_deg_s, time_constant_s), else the URDF's rudder joint.
 std::unique_ptr<Actuator> Make(const ConfigNode& p, const BuildContext& ctx) {
   double stops = NAN, rate = NAN, tau = 0.05;
+  // The URDF's rudder joint (`joint:`, default rudder_joint), read and checked in any case.
+  const rudder::RudderJoint j =
+      ctx.hull ? rudder::ReadRudderJoint(ctx.hull->geometry(), p) : rudder::RudderJoint{};
   if (ctx.hull_data && ctx.hull_data->Has("steering")) {
     ConfigNode st = ctx.hull_data->Child("steering");
     stops = st.Number("stops_deg", 1e-6, 90.0);
     rate = st.Number("rate_deg_s", 1e-9, 1e6);
     tau = st.Number("time_constant_s", tau, 1e-9, 1e6);
-  } else if (ctx.hull && ctx.hull->geometry().has_rudder) {
-    const HullGeometry& g = ctx.hull->geometry();
-    stops = std::min(-g.rudder_lower_rad, g.rudder_upper_rad) * kRadToDeg;
-    rate = g.rudder_max_rate_rad_s * kRadToDeg;
+  } else if (j.found) {
+    stops = j.stops_deg;
+    rate = j.max_rate_deg_s;
   }
   SteeringMachine::Params q;
   q.stops_deg =

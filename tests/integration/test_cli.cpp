@@ -91,11 +91,11 @@ TEST(Cli, CheckMisspeltKeyExits1AndWritesNothing) {
   const std::string f = DataPath("bad_misspelt_key.yaml");
   auto r = RunCommand(kCli + " check " + ShellQuote(f), cwd.str());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(
-      r.err,
-      f + ":11:9: error: vessels[0].actuators[0]: key 'stops_dg' is not a parameter; did you mean "
-          "'stops_deg'? known keys: "
-          "command, error_limit_deg, gain_form, id, initial_deg, max_rate_deg_s, signal, stops_deg, type\n");
+  EXPECT_EQ(r.err,
+            f + ":11:9: error: vessels[0].actuators[0]: key 'stops_dg' is not a parameter; did you mean "
+                "'stops_deg'? known keys: "
+                "command, error_limit_deg, gain_form, id, initial_deg, joint, max_rate_deg_s, signal, "
+                "stops_deg, type\n");
   EXPECT_EQ(r.out, "");
   EXPECT_TRUE(cwd.Entries().empty());
 }
@@ -199,7 +199,7 @@ TEST(Cli, ScenarioPluginWithWrongAbi) {
   auto r = RunCommand(kCli + " run " + ShellQuote(f) + " --out " + ShellQuote(cwd / "out"), cwd.str());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, std::string(TEST_PLUGIN_WRONG_ABI) +
-                       ": built against plugin ABI 99, framework is ABI 5; rebuild the plugin\n");
+                       ": built against plugin ABI 99, framework is ABI 6; rebuild the plugin\n");
   EXPECT_EQ(cwd.Entries(), std::vector<std::string>{"abi.yaml"});
 }
 

@@ -53,8 +53,8 @@ double RudderStopsDeg(const std::string& file, const helmsman::Vessel& v, std::s
     for (const auto& a : acts)
       if (a["type"] && a["type"].as<std::string>() == "rudder_servo" && a["stops_deg"])
         return a["stops_deg"].as<double>();
-  const auto& g = v.hull->geometry();
-  if (g.has_rudder) return std::max(-g.rudder_lower_rad, g.rudder_upper_rad) * 180.0 / M_PI;
+  if (const helmsman::JointLimit* j = v.hull->geometry().Joint("rudder_joint"))
+    return std::max(-j->lower, j->upper) * 180.0 / M_PI;
   return 30.0;
 }
 

@@ -10,6 +10,7 @@
 #include "helmsman/geometry.hpp"
 #include "helmsman/plugin.hpp"
 #include "helmsman/units.hpp"
+#include "rudder_joint.hpp"  // plugins/rudder_servo
 #include "support/test_support.hpp"
 
 using helmsman::ConfigError;
@@ -26,7 +27,7 @@ TEST(ConfigErrors, MisspeltKey) {
   const std::string f = DataPath("bad_misspelt_key.yaml");
   EXPECT_EQ(LoadError(f), f + ":11:9: error: vessels[0].actuators[0]: key 'stops_dg' is not a parameter; "
                               "did you mean 'stops_deg'? known keys: command, error_limit_deg, gain_form, "
-                              "id, initial_deg, max_rate_deg_s, signal, stops_deg, type");
+                              "id, initial_deg, joint, max_rate_deg_s, signal, stops_deg, type");
 }
 
 TEST(ConfigErrors, AllUnknownKeysReportedAtOnceInFileOrder) {
@@ -495,60 +496,138 @@ struct Urdf {
 TEST(UrdfErrors, TheTemplateLoads) {
   Urdf u("", "");
   const auto g = helmsman::LoadHullGeometry(u.file);
-  EXPECT_TRUE(g.has_rudder);
-  EXPECT_EQ(g.rudder_lower_rad, -0.5235987756);
-  EXPECT_EQ(g.rudder_upper_rad, 0.5235987756);
-  EXPECT_EQ(g.rudder_max_rate_rad_s, 0.03490658504);
   EXPECT_EQ(g.length_ft, 527.8);
-  EXPECT_EQ(g.rudder_error_limit_deg, 7.0);
+  // The core reads URDF terms: the joint's limit as written, its child's frame, and the
+  // extension element's attributes with their positions, for the component that reads them.
+  ASSERT_EQ(g.joints.size(), 1u);
+  const helmsman::JointLimit* j = g.Joint("rudder_joint");
+  ASSERT_NE(j, nullptr);
+  EXPECT_EQ(j->type, "revolute");
+  EXPECT_EQ(j->lower, -0.5235987756);
+  EXPECT_EQ(j->upper, 0.5235987756);
+  EXPECT_EQ(j->velocity, 0.03490658504);
+  EXPECT_EQ(j->effort, 1e6);
+  EXPECT_EQ(j->origin.x_m, -80.0);
+  EXPECT_EQ(j->where, u.file + ":7:3");
+  EXPECT_EQ(j->limit.where, u.file + ":12:5");
+  EXPECT_EQ(j->limit.attributes.at("upper").where, u.file + ":12:34");
+  EXPECT_EQ(g.frames.at("rudder").x_m, -80.0);
+  const helmsman::XmlElement* e = g.Extension("helmsman:rudder_servo");
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->where, u.file + ":4:3");
+  EXPECT_EQ(e->attributes.at("error_limit_deg").value, "7.0");
+  EXPECT_EQ(e->Number("max_rate_deg_s"), 2.0);
+  EXPECT_EQ(g.Joint("no_such_joint"), nullptr);
+  EXPECT_EQ(g.Extension("helmsman:particulars"), nullptr);  // read by the core itself
+  // What it means for the rudder (plugins/rudder_servo/rudder_joint.hpp): 30 deg, 2 deg/s, 7 deg.
+  const helmsman::rudder::RudderJoint r = helmsman::rudder::ReadRudderJoint(g, "rudder_joint");
+  EXPECT_TRUE(r.found);
+  EXPECT_NEAR(r.stops_deg, 30.0, 1e-8);  // 0.5235987756 rad has 10 digits: 30.0000000004 deg
+  EXPECT_NEAR(r.max_rate_deg_s, 2.0, 1e-9);
+  EXPECT_EQ(r.error_limit_deg, 7.0);
+  EXPECT_FALSE(helmsman::rudder::ReadRudderJoint(g, "other_joint").found);
 }
 
-// Regression (fixed): inverted or one-sided stops and a non-positive rate were accepted, and
-// the rudder then ran the wrong way (to -208 deg).
-TEST(UrdfErrors, RudderLimits) {
-  const std::string stops = "; allowed: lower < 0 < upper (the stops, rad)";
+// The URDF rules for every revolute or prismatic joint, checked by the core with positions:
+// a <limit>, finite numbers, lower <= upper, velocity and effort not negative.
+TEST(UrdfErrors, JointLimits) {
   Urdf inverted("lower=\"-0.5235987756\" upper=\"0.5235987756\"",
                 "lower=\"0.5235987756\" upper=\"-0.5235987756\"");
   EXPECT_EQ(inverted.Error(), inverted.file +
-                                  ":12:5: error: rudder_joint.limit: lower 0.5235987756 is not below upper "
-                                  "-0.5235987756 (the stops are inverted)" +
-                                  stops);
-  Urdf lower("lower=\"-0.5235987756\"", "lower=\"0\"");
-  EXPECT_EQ(lower.Error(),
-            lower.file + ":12:12: error: rudder_joint.limit.lower: value 0 is not < 0" + stops);
-  Urdf upper("upper=\"0.5235987756\"", "upper=\"-0.1\"");
-  EXPECT_EQ(upper.Error(),
-            upper.file + ":12:34: error: rudder_joint.limit.upper: value -0.1 is not > 0" + stops);
-  const std::string rate = " is not > 0; allowed: 0 < velocity (the maximum rudder rate, rad/s)";
+                                  ":12:5: error: rudder_joint.limit: lower 0.5235987756 is above upper "
+                                  "-0.5235987756 (the limits are inverted); allowed: lower <= upper");
   Urdf negative("velocity=\"0.03490658504\"", "velocity=\"-0.03490658504\"");
-  EXPECT_EQ(negative.Error(),
-            negative.file + ":12:55: error: rudder_joint.limit.velocity: value -0.03490658504" + rate);
-  Urdf zero("velocity=\"0.03490658504\"", "velocity=\"0\"");
-  EXPECT_EQ(zero.Error(), zero.file + ":12:55: error: rudder_joint.limit.velocity: value 0" + rate);
-  // Also without max_rate_deg_s (which used to be the only check of the joint's velocity).
-  Urdf zero_noattr(Edits{{" max_rate_deg_s=\"2.0\"", ""}, {"velocity=\"0.03490658504\"", "velocity=\"0\""}});
-  EXPECT_EQ(zero_noattr.Error(),
-            zero_noattr.file + ":12:55: error: rudder_joint.limit.velocity: value 0" + rate);
+  EXPECT_EQ(negative.Error(), negative.file +
+                                  ":12:55: error: rudder_joint.limit.velocity: value -0.03490658504 is "
+                                  "negative; allowed: 0 <= velocity (the joint's maximum speed)");
+  Urdf effort("effort=\"1e6\"", "effort=\"-1\"");
+  EXPECT_EQ(effort.Error(), effort.file +
+                                ":12:80: error: rudder_joint.limit.effort: value -1 is negative; allowed: 0 "
+                                "<= effort (the joint's maximum effort)");
   Urdf nan("upper=\"0.5235987756\"", "upper=\"nan\"");
   EXPECT_EQ(
       nan.Error(),
       nan.file +
           ":12:34: error: rudder_joint.limit.upper: 'nan' is not a finite number; write a decimal number");
-  Urdf missing("upper=\"0.5235987756\" ", "");
-  EXPECT_EQ(
-      missing.Error(),
-      missing.file + ":12:5: error: rudder_joint.limit: attribute 'upper' is missing; add upper=\"...\"");
+  Urdf no_velocity("velocity=\"0.03490658504\" ", "");
+  EXPECT_EQ(no_velocity.Error(), no_velocity.file +
+                                     ":12:5: error: rudder_joint.limit: attribute 'velocity' is missing; add "
+                                     "velocity=\"...\"");
   Urdf no_limit(
       "<limit lower=\"-0.5235987756\" upper=\"0.5235987756\" velocity=\"0.03490658504\" effort=\"1e6\"/>",
       "");
   EXPECT_EQ(no_limit.Error(),
             no_limit.file +
                 ":7:3: error: rudder_joint: no <limit>; add <limit lower=\"...\" upper=\"...\" "
-                "velocity=\"...\" effort=\"...\"/> with lower < 0 < upper (rad) and 0 < velocity (rad/s)");
+                "velocity=\"...\" effort=\"...\"/> (URDF: a revolute joint has one)");
+  // URDF's defaults: lower and upper 0. The core accepts them; a rudder does not (below).
+  Urdf no_upper("upper=\"0.5235987756\" ", "");
+  EXPECT_EQ(helmsman::LoadHullGeometry(no_upper.file).Joint("rudder_joint")->upper, 0.0);
+  Urdf twice("<link name=\"base_link\"/>",
+             "<helmsman:rudder_servo error_limit_deg=\"5.0\"/>\n  <link name=\"base_link\"/>");
+  EXPECT_EQ(twice.Error(), twice.file +
+                               ":5:3: error: helmsman:rudder_servo: the element is given twice (first at " +
+                               twice.file + ":4:3); give it once");
 }
 
-// Regression (fixed): no line, an embedded newline, unnamed attributes, and a missing
-// rudder_joint reported as a joint velocity of 0.
+// Regression (fixed): inverted or one-sided stops and a non-positive rate were accepted, and
+// the rudder then ran the wrong way (to -208 deg). A rudder's rules are the steering
+// actuators' (plugins/rudder_servo/rudder_joint.hpp), at the URDF's positions.
+TEST(UrdfErrors, RudderLimits) {
+  auto rudder_error = [](const Urdf& u) {
+    return MessageOf<ConfigError>(
+        [&] { helmsman::rudder::ReadRudderJoint(helmsman::LoadHullGeometry(u.file), "rudder_joint"); });
+  };
+  const std::string stops = "; allowed: lower < 0 < upper (the stops, rad)";
+  Urdf lower("lower=\"-0.5235987756\"", "lower=\"0\"");
+  EXPECT_EQ(rudder_error(lower),
+            lower.file + ":12:12: error: rudder_joint.limit.lower: value 0 is not < 0" + stops);
+  Urdf upper("upper=\"0.5235987756\"", "upper=\"-0.1\"");
+  EXPECT_EQ(rudder_error(upper),
+            upper.file + ":12:34: error: rudder_joint.limit.upper: value -0.1 is not > 0" + stops);
+  Urdf upper_zero("upper=\"0.5235987756\"", "upper=\"0\"");
+  EXPECT_EQ(rudder_error(upper_zero),
+            upper_zero.file + ":12:34: error: rudder_joint.limit.upper: value 0 is not > 0" + stops);
+  const std::string rate = " is not > 0; allowed: 0 < velocity (the maximum rudder rate, rad/s)";
+  Urdf zero("velocity=\"0.03490658504\"", "velocity=\"0\"");
+  EXPECT_EQ(rudder_error(zero), zero.file + ":12:55: error: rudder_joint.limit.velocity: value 0" + rate);
+  // Also without max_rate_deg_s (which used to be the only check of the joint's velocity).
+  Urdf zero_noattr(Edits{{" max_rate_deg_s=\"2.0\"", ""}, {"velocity=\"0.03490658504\"", "velocity=\"0\""}});
+  EXPECT_EQ(rudder_error(zero_noattr),
+            zero_noattr.file + ":12:55: error: rudder_joint.limit.velocity: value 0" + rate);
+  Urdf missing("upper=\"0.5235987756\" ", "");
+  EXPECT_EQ(rudder_error(missing), missing.file +
+                                       ":12:5: error: rudder_joint.limit: attribute 'upper' is missing; add "
+                                       "upper=\"...\" (a rudder's stops are on both sides of amidships)");
+  Urdf prismatic("type=\"revolute\"", "type=\"prismatic\"");
+  EXPECT_EQ(rudder_error(prismatic),
+            prismatic.file +
+                ":7:3: error: rudder_joint: the rudder joint is prismatic; allowed: a "
+                "revolute joint (its limits are the stops in rad)");
+  Urdf word("error_limit_deg=\"7.0\"", "error_limit_deg=\"seven\"");
+  EXPECT_EQ(rudder_error(word),
+            word.file +
+                ":4:26: error: helmsman:rudder_servo.error_limit_deg: 'seven' is not a finite number; "
+                "write a decimal number");
+  Urdf no_joint("name=\"rudder_joint\"", "name=\"rud_joint\"");
+  EXPECT_EQ(rudder_error(no_joint),
+            no_joint.file +
+                ":4:48: error: helmsman:rudder_servo.max_rate_deg_s: 2 deg/s has no rudder_joint "
+                "<limit velocity> to agree with (the URDF has no joint 'rudder_joint' on "
+                "base_link); add the rudder_joint or drop the attribute");
+  Urdf other_rate("max_rate_deg_s=\"2.0\"", "max_rate_deg_s=\"3.0\"");
+  EXPECT_EQ(rudder_error(other_rate),
+            other_rate.file +
+                ":4:48: error: helmsman:rudder_servo.max_rate_deg_s: 3 deg/s disagrees with "
+                "rudder_joint <limit velocity> (2 deg/s); make them equal or drop the attribute");
+  // A <helmsman:rudder_servo> for another joint does not apply to this one.
+  Urdf other_joint("<helmsman:rudder_servo ", "<helmsman:rudder_servo joint=\"aft_joint\" ");
+  EXPECT_EQ(helmsman::rudder::ReadRudderJoint(helmsman::LoadHullGeometry(other_joint.file), "rudder_joint")
+                .error_limit_deg,
+            0.0);
+}
+
+// Regression (fixed): no line, an embedded newline, unnamed attributes.
 TEST(UrdfErrors, MessagesNameThePlaceAndTheAttribute) {
   Urdf malformed("</robot>", "");
   EXPECT_EQ(malformed.Error(), malformed.file +
@@ -567,22 +646,6 @@ TEST(UrdfErrors, MessagesNameThePlaceAndTheAttribute) {
   EXPECT_EQ(draft.Error(), draft.file +
                                ":3:58: error: helmsman:particulars.draft_ft: value 0 is not > 0; allowed: "
                                "a draft in feet > 0");
-  Urdf word("error_limit_deg=\"7.0\"", "error_limit_deg=\"seven\"");
-  EXPECT_EQ(word.Error(),
-            word.file +
-                ":4:26: error: helmsman:rudder_servo.error_limit_deg: 'seven' is not a finite number; "
-                "write a decimal number");
-  Urdf no_joint("name=\"rudder_joint\"", "name=\"rud_joint\"");
-  EXPECT_EQ(no_joint.Error(),
-            no_joint.file +
-                ":4:48: error: helmsman:rudder_servo.max_rate_deg_s: 2 deg/s has no rudder_joint "
-                "<limit velocity> to agree with (the URDF has no joint 'rudder_joint' on "
-                "base_link); add the rudder_joint or drop the attribute");
-  Urdf other_rate("max_rate_deg_s=\"2.0\"", "max_rate_deg_s=\"3.0\"");
-  EXPECT_EQ(other_rate.Error(),
-            other_rate.file +
-                ":4:48: error: helmsman:rudder_servo.max_rate_deg_s: 3 deg/s disagrees with "
-                "rudder_joint <limit velocity> (2 deg/s); make them equal or drop the attribute");
   Urdf no_particulars("<helmsman:particulars", "<helmsman:particularz");
   EXPECT_EQ(no_particulars.Error(), no_particulars.file +
                                         ":2:1: error: robot: <helmsman:particulars> is missing; add "

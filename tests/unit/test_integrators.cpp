@@ -130,14 +130,9 @@ TEST(Integrators, EverySchemeRunsAScenario) {
   }
 }
 
-}  // namespace
-
-// Events are called only inside [ActiveFrom(), ActiveTo()) (Event, model.hpp): a command
-// pulse reports its own interval (from_s converted to T with the scenario's L/U), and the
-// evaluation gives the held command outside it and the pulse's inside, with the interval
-// closed at its start and open at its end, as the pulse's own test (T < from || T >= to).
-TEST(Events, PulseWindowAndTheCommandsAroundIt) {
-  TempDir dir;
+// A Mariner with its servo, the rudder command 10 deg, and a pulse to -10 deg for
+// 0.5 <= T < 0.75, followed by `more_events` (YAML lines), in dir/pulse.yaml.
+std::string PulseScenario(const TempDir& dir, const std::string& more_events) {
   const std::string path = dir / "pulse.yaml";
   WriteFile(
       path,
@@ -146,9 +141,23 @@ TEST(Events, PulseWindowAndTheCommandsAroundIt) {
           SourcePath("hulls/mariner/mariner.yaml") +
           "\"\n    commands: {rudder_deg: 10.0}\n    actuators:\n      - {type: rudder_servo}\n"
           "events:\n"
-          "  - {type: command_pulse, vessel: A, command: rudder_deg, value: -10, from_T: 0.5, to_T: 0.75}\n"
-          "  - {type: command_pulse, vessel: A, command: rudder_deg, value: 5, mode: add, from_s: "
-          "10.4238250, to_s: 20.847650}\n");
+          "  - {type: command_pulse, vessel: A, command: rudder_deg, value: -10, from_T: 0.5, to_T: 0.75}\n" +
+          more_events);
+  return path;
+}
+
+}  // namespace
+
+// Events are called only inside [ActiveFrom(), ActiveTo()) (Event, model.hpp): a command
+// pulse reports its own interval (from_s converted to T with the scenario's L/U), and the
+// evaluation gives the held command outside it and the pulse's inside, with the interval
+// closed at its start and open at its end, as the pulse's own test (T < from || T >= to).
+TEST(Events, PulseWindowAndTheCommandsAroundIt) {
+  TempDir dir;
+  const std::string path =
+      PulseScenario(dir,
+                    "  - {type: command_pulse, vessel: A, command: rudder_deg, value: 5, mode: add, from_s: "
+                    "10.4238250, to_s: 20.847650}\n");
   auto s = helmsman::Scenario::Load(path, Host());
   ASSERT_EQ(s->events().size(), 2u);
   EXPECT_EQ(s->events()[0].model->ActiveFrom(), 0.5);
@@ -176,15 +185,7 @@ TEST(Events, PulseWindowAndTheCommandsAroundIt) {
 // forgetting, the same T keeps the commands it had: the test shows what the call is for.
 TEST(Events, StageDerivativesKeepCommandsOnlyForTheSameT) {
   TempDir dir;
-  const std::string path = dir / "pulse.yaml";
-  WriteFile(
-      path,
-      "scenario: pulse\ntime: {integrator: rk4, dt_T: 0.04, t_end_T: 1.0}\nvessels:\n"
-      "  - name: A\n    hull: \"" +
-          SourcePath("hulls/mariner/mariner.yaml") +
-          "\"\n    commands: {rudder_deg: 10.0}\n    actuators:\n      - {type: rudder_servo}\n"
-          "events:\n"
-          "  - {type: command_pulse, vessel: A, command: rudder_deg, value: -10, from_T: 0.5, to_T: 0.75}\n");
+  const std::string path = PulseScenario(dir, "");
   auto s = helmsman::Scenario::Load(path, Host());
   auto stage = s->AllocateData();
   auto fresh = s->AllocateData();

@@ -183,3 +183,48 @@ TEST(RudderServo, GainForms) {
 }
 
 }  // namespace
+
+// Two rudders, each servo with its own joint (`joint:`): the URDF's second revolute joint
+// has stops of 0.6108652382 rad (35.0000000 deg to 1e-8) and a rate of 0.05235987756 rad/s
+// (3 deg/s). A command of 40 deg is then limited to 30 deg by the first servo and to 35 deg
+// by the second, and while their errors exceed 7 deg they slew at 2 and 3 deg/s: after one
+// step of 0.04 T (0.833906 s) 2*LUC*0.04 = 1.6678120 deg and 3*LUC*0.04 = 2.5017180 deg
+// (RK4 is exact on a constant rate, so 1e-9 deg allows for the rounding of the radian
+// limits). A `joint:` the URDF does not have is an error at that key, naming its joints.
+TEST(RudderServo, EachServoTakesTheLimitsOfItsOwnJoint) {
+  TempDir dir;
+  std::string urdf = ReadFile(SourcePath("hulls/mariner/mariner.urdf"));
+  const std::string end = "</robot>";
+  urdf.replace(urdf.rfind(end), end.size(),
+               "  <link name=\"rudder2\"/>\n"
+               "  <joint name=\"rudder2_joint\" type=\"revolute\">\n"
+               "    <parent link=\"base_link\"/>\n    <child link=\"rudder2\"/>\n"
+               "    <origin xyz=\"-80.43672 5 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 0 1\"/>\n"
+               "    <limit lower=\"-0.6108652382\" upper=\"0.6108652382\" velocity=\"0.05235987756\" "
+               "effort=\"1e6\"/>\n  </joint>\n" +
+                   end);
+  WriteFile(dir / "two.urdf", urdf);
+  std::string hull = ReadFile(SourcePath("hulls/mariner/mariner.yaml"));
+  hull.replace(hull.find("geometry: mariner.urdf"), 22, "geometry: two.urdf    ");
+  WriteFile(dir / "two.yaml", hull);
+  const std::string scenario = dir / "two_rudders.yaml";
+  WriteFile(scenario,
+            "scenario: two_rudders\ntime: {integrator: rk4, dt_T: 0.04, t_end_T: 0.2}\nvessels:\n"
+            "  - name: A\n    hull: two.yaml\n    commands: {rudder_deg: 40.0, rudder2_deg: 40.0}\n"
+            "    actuators:\n      - type: rudder_servo\n      - type: rudder_servo\n        id: second\n"
+            "        joint: rudder2_joint\n        command: rudder2_deg\n        signal: rudder2_rad\n");
+  auto run = RunScenario(scenario);
+  const auto first = run->Col("A.rudder_servo.delta_deg"), second = run->Col("A.second.delta_deg");
+  EXPECT_NEAR(run->Col("A.rudder_servo.command_limited_deg")[0], 30.0, 1e-8);
+  EXPECT_NEAR(run->Col("A.second.command_limited_deg")[0], 35.0, 1e-8);
+  EXPECT_NEAR(first[1], 2.0 * kLUC * 0.04, 1e-9);
+  EXPECT_NEAR(second[1], 3.0 * kLUC * 0.04, 1e-9);
+  std::string bad = ReadFile(scenario);
+  bad.replace(bad.find("rudder2_joint"), 13, "rudder3_joint");
+  WriteFile(scenario, bad);
+  EXPECT_EQ(
+      MessageOf<helmsman::ConfigError>([&] { helmsman::Scenario::Load(scenario, Host()); }),
+      scenario + ":11:16: error: vessels[0].actuators[1].joint: the hull's URDF (" + (dir / "two.urdf") +
+          ") has no revolute or prismatic joint 'rudder3_joint' on base_link; joints there: rudder2_joint, "
+          "rudder_joint");
+}

@@ -10,14 +10,13 @@
 #include "helmsman/output.hpp"
 #include "helmsman/scenario.hpp"
 #include "helmsman/simulator.hpp"
+#include "rudder_joint.hpp"  // plugins/rudder_servo
 
 namespace fs = boost::filesystem;
 
 namespace helmsman::manoeuvre {
 
 namespace {
-
-constexpr double kR2D = 57.29577951308232;
 
 // Forwards rows to two recorders (the CSV file and memory).
 class TeeRecorder : public Recorder {
@@ -129,9 +128,10 @@ HullInfo ProbeHull(PluginHost& host, const std::string& hull_yaml, bool trim, do
   }
   const Hull& hull = *s->vessels()[0].hull;
   const HullGeometry& g = hull.geometry();
-  if (g.has_rudder) {
-    h.stops_deg = std::min(-g.rudder_lower_rad, g.rudder_upper_rad) * kR2D;
-    h.rate_deg_s = g.rudder_max_rate_rad_s * kR2D;
+  const rudder::RudderJoint rj = rudder::ReadRudderJoint(g, rudder::kDefaultJoint);
+  if (rj.found) {
+    h.stops_deg = rj.stops_deg;
+    h.rate_deg_s = rj.max_rate_deg_s;
   }
   {  // stops and rate of a steering gear given in the hull file
     YAML::Node n = YAML::LoadFile(h.path);

@@ -1,6 +1,8 @@
 // Hull geometry read from a URDF file (urdfdom) plus Helmsman extension elements
-// (<helmsman:particulars>, <helmsman:rudder_servo>) read with TinyXML so that errors
-// keep their line numbers.
+// (<helmsman:particulars>, and any other <helmsman:NAME .../> for the component that reads
+// it) read with TinyXML so that errors keep their line numbers. The core reads URDF terms
+// only (links, joints, limits, frames); what a joint or an extension element means to a
+// ship (a rudder's stops, a servo's error limit) is for the plugin that uses it.
 #pragma once
 #include <map>
 #include <string>
@@ -11,28 +13,61 @@ struct Frame {
   double x_m = 0, y_m = 0, z_m = 0;  // position in the hull frame (x forward, y starboard)
 };
 
+// An XML element as written, with the positions a component needs for its own messages.
+struct XmlElement {
+  struct Attribute {
+    std::string value;
+    std::string where;  // "file:line:col" of the attribute
+  };
+  std::string name;   // e.g. "helmsman:rudder_servo", "limit"
+  std::string where;  // "file:line:col" of the element
+  std::map<std::string, Attribute> attributes;
+
+  bool Has(const std::string& attribute) const { return attributes.count(attribute) != 0; }
+  // "file:line:col: error: <label>.<attribute>: " at the attribute (at the element if it is
+  // absent); `label` defaults to the element's name.
+  std::string ErrorAt(const std::string& attribute, const std::string& label = "") const;
+  // The attribute as a finite number. ConfigError at its position otherwise ("'x' is not a
+  // finite number"), or at the element if it is absent ("attribute 'a' is missing").
+  double Number(const std::string& attribute, const std::string& label = "") const;
+};
+
+// A joint on base_link with a <limit> (URDF: every revolute and prismatic joint has one).
+// Checked here as URDF: finite numbers, lower <= upper, 0 <= velocity, 0 <= effort; lower
+// and upper default to 0 as in URDF. What else a component needs of them it checks itself.
+struct JointLimit {
+  std::string type;             // "revolute" or "prismatic"
+  std::string where;            // "file:line:col" of the <joint>
+  double lower = 0, upper = 0;  // rad (revolute) or m (prismatic)
+  double velocity = 0;          // rad/s or m/s
+  double effort = 0;            // N m or N
+  Frame origin;                 // the joint's origin on base_link
+  XmlElement limit;             // the <limit> element as written (positions)
+};
+
 struct HullGeometry {
   std::string urdf_file;
   std::string robot_name;
   // <helmsman:particulars> (the thesis's Table II-2 units)
   double length_ft = 0, beam_ft = 0, draft_ft = 0, displacement_lt = 0, block_coefficient = 0;
   double mass_kg = 0;  // base_link <inertial>
-  // Named frames from fixed joints on base_link (e.g. fore_sensor, aft_sensor).
+  // The origin of every joint on base_link, by its child link (e.g. fore_sensor, aft_sensor).
   std::map<std::string, Frame> frames;
-  // rudder_joint <limit>: stops (rad) and maximum rate (rad/s).
-  bool has_rudder = false;
-  double rudder_lower_rad = 0, rudder_upper_rad = 0, rudder_max_rate_rad_s = 0;
-  // <helmsman:rudder_servo error_limit_deg=...> (0 if absent).
-  double rudder_error_limit_deg = 0;
+  // Every revolute or prismatic joint on base_link, by joint name (e.g. rudder_joint).
+  std::map<std::string, JointLimit> joints;
+  // Every <helmsman:NAME> element of <robot> other than <helmsman:particulars>, by its full
+  // name ("helmsman:rudder_servo"), for the component that reads it.
+  std::map<std::string, XmlElement> extensions;
 
   // Distance between two named frames along the centreline, in ship lengths.
   double FrameSpacingL(const std::string& a, const std::string& b) const;
+  // The joint named `name`, or null; the extension element named `name`, or null.
+  const JointLimit* Joint(const std::string& name) const;
+  const XmlElement* Extension(const std::string& name) const;
 };
 
 // Reads and checks a URDF; errors are ConfigError "file:line:col: error: element.attribute:
 // what; allowed" (TinyXML positions; urdfdom's own errors point at the <robot> element).
-// rudder_joint, if present, needs <limit lower upper velocity> with lower < 0 < upper and
-// 0 < velocity.
 HullGeometry LoadHullGeometry(const std::string& urdf_path);
 
 }  // namespace helmsman

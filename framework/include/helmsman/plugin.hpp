@@ -26,8 +26,9 @@
 #include "helmsman/optim.hpp"
 
 // 3: declared command and signal channels; 4: Event::ActiveFrom/ActiveTo and
-// Sensor/Monitor/GuidanceLaw::ReadsStatesOnly (the vtables grew); 5: Actuator::ReadsKinematics.
-#define HELMSMAN_PLUGIN_ABI_VERSION 5
+// Sensor/Monitor/GuidanceLaw::ReadsStatesOnly (the vtables grew); 5: Actuator::ReadsKinematics;
+// 6: HullGeometry holds URDF terms only (joints, extensions) instead of rudder fields.
+#define HELMSMAN_PLUGIN_ABI_VERSION 6
 
 #define HELMSMAN_STR2(x) #x
 #define HELMSMAN_STR(x) HELMSMAN_STR2(x)

@@ -238,8 +238,9 @@ TEST(NonlinearMariner, LoadsAllTermsOfMarinerM) {
   EXPECT_NEAR(e.M()[5], 798e-5 * -0.023 + 9.354e-5, 1e-15);
   EXPECT_NEAR(e.M()[7], 798e-5 * -0.023 - 4.646e-5, 1e-15);
   EXPECT_NEAR(e.M()[8], 83e-5, 1e-15);  // Iz - Nrdot
-  EXPECT_NEAR(l.hull->geometry().rudder_upper_rad, 40 * kPi / 180, 1e-9);
-  EXPECT_NEAR(l.hull->geometry().rudder_max_rate_rad_s, 5 * kPi / 180, 1e-9);
+  ASSERT_NE(l.hull->geometry().Joint("rudder_joint"), nullptr);
+  EXPECT_NEAR(l.hull->geometry().Joint("rudder_joint")->upper, 40 * kPi / 180, 1e-9);
+  EXPECT_NEAR(l.hull->geometry().Joint("rudder_joint")->velocity, 5 * kPi / 180, 1e-9);
   EXPECT_NEAR(l.hull->geometry().FrameSpacingL("fore_sensor", "aft_sensor"), 1.0, 1e-9);
 }
 

@@ -114,9 +114,13 @@ std::map<std::string, std::pair<std::string, XmlElement>> CheckJointLimits(const
     const double upper = limit->Attribute("upper") ? Attr(file, limit, "upper", label) : 0.0;
     const double velocity = Attr(file, limit, "velocity", label);
     const double effort = Attr(file, limit, "effort", label);
+    // As written; an absent one is URDF's default 0 (Attribute() would be null).
+    auto text = [&](const char* a) {
+      return limit->Attribute(a) ? std::string(limit->Attribute(a)) : std::string("0 (absent)");
+    };
     if (!(lower <= upper))
-      throw ConfigError(Where(file, limit) + ": error: " + label + ": lower " + limit->Attribute("lower") +
-                        " is above upper " + limit->Attribute("upper") +
+      throw ConfigError(Where(file, limit) + ": error: " + label + ": lower " + text("lower") +
+                        " is above upper " + text("upper") +
                         " (the limits are inverted); allowed: lower <= upper");
     if (!(velocity >= 0))
       throw ConfigError(AttrError(file, limit, label, "velocity") + "value " + limit->Attribute("velocity") +

@@ -560,6 +560,19 @@ TEST(UrdfErrors, JointLimits) {
             no_limit.file +
                 ":7:3: error: rudder_joint: no <limit>; add <limit lower=\"...\" upper=\"...\" "
                 "velocity=\"...\" effort=\"...\"/> (URDF: a revolute joint has one)");
+  // Regression (fuzz_urdf, regressions/urdf/limit_lower_without_upper.urdf): an absent
+  // limit is URDF's 0 and was read as a null string for the message (a crash).
+  Urdf positive_lower_only(
+      Edits{{"upper=\"0.5235987756\" ", ""}, {"lower=\"-0.5235987756\"", "lower=\"0.5\""}});
+  EXPECT_EQ(positive_lower_only.Error(),
+            positive_lower_only.file +
+                ":12:5: error: rudder_joint.limit: lower 0.5 is above upper 0 (absent) (the limits are "
+                "inverted); allowed: lower <= upper");
+  Urdf upper_only(Edits{{"lower=\"-0.5235987756\" ", ""}, {"upper=\"0.5235987756\"", "upper=\"-0.5\""}});
+  EXPECT_EQ(upper_only.Error(),
+            upper_only.file +
+                ":12:5: error: rudder_joint.limit: lower 0 (absent) is above upper -0.5 (the "
+                "limits are inverted); allowed: lower <= upper");
   // URDF's defaults: lower and upper 0. The core accepts them; a rudder does not (below).
   Urdf no_upper("upper=\"0.5235987756\" ", "");
   EXPECT_EQ(helmsman::LoadHullGeometry(no_upper.file).Joint("rudder_joint")->upper, 0.0);

@@ -331,6 +331,8 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
   for (const auto& v : vs)
     for (const auto& sn : v.sensors) readers_states_only = readers_states_only && sn.model->ReadsStatesOnly();
   for (const auto& m : ms) readers_states_only = readers_states_only && m.model->ReadsStatesOnly();
+  bool any_sensors = false;  // else Measure() has nothing to do (the world is refreshed per reader)
+  for (const auto& v : vs) any_sensors = any_sensors || !v.sensors.empty();
   // Steps until each law's next sample (a countdown, not a division per law and step).
   std::vector<int> until_sample(gs.size(), 0);
   std::vector<Commands> held_before = gs.empty() ? std::vector<Commands>{} : d.held;
@@ -389,7 +391,7 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
                                                  VesselInfo{vs[in.b].hull.get(), d.kin[in.b]});
           valid = false;  // the signals hold the previous step's forces
         }
-        d.Measure();
+        if (any_sensors) d.Measure();
         if (!ms.empty()) {
           const WorldView& w = d.RefreshWorld(d.T);
           for (std::size_t m = 0; m < ms.size(); ++m)
@@ -406,10 +408,10 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
           changed = changed || continuous[g];  // its continuous part reads the memory just updated
         }
         if (sampled) {
-          d.ForgetStageCommands();  // guidance wrote the held commands
           for (std::size_t i = 0; i < vs.size(); ++i) {
             if (SameCommands(d.held[i], held_before[i])) continue;
             changed = true;
+            d.ForgetStageCommands();  // guidance changed the held commands
             std::copy(d.held[i].v.begin(), d.held[i].v.end(), held_before[i].v.begin());
           }
           if (changed) valid = false;

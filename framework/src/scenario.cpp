@@ -1012,16 +1012,10 @@ void ScenarioData::Measure(const WorldView& w) {
 }
 
 void ScenarioData::Derivatives(double Tn, const std::vector<double>& xs, std::vector<double>& dx) {
-  const Plan& p = *plan_;
-  p.stage_cmd_T = std::numeric_limits<double>::quiet_NaN();
-  if (p.separate) {
-    p.CopyHeld();
-    p.ApplyEvents(Tn, cmd);
-    p.SeparateVessels(Tn, xs.data(), dx.data());
-    return;
-  }
-  p.Evaluate(*this, Tn, xs);
-  p.StateDerivatives(Tn, xs.data(), dx.data());
+  // The commands from `held` as it is now, kept for no later call (its caller may change it).
+  ForgetStageCommands();
+  StageDerivatives(Tn, xs, dx);
+  ForgetStageCommands();
 }
 
 void ScenarioData::StageDerivatives(double Tn, const std::vector<double>& xs, std::vector<double>& dx) {

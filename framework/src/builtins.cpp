@@ -31,6 +31,7 @@ class CommandPulse : public Event {
   }
   double ActiveFrom() const override { return from_; }
   double ActiveTo() const override { return to_; }
+  bool ConstantWhileActive() const override { return true; }  // value_ (set) or + value_ (add)
   std::string Describe() const override {
     std::ostringstream os;
     os << "command_pulse: " << vname_ << "." << command_ << (add_ ? " += " : " = ") << value_ << " for "

@@ -1,5 +1,6 @@
 #include "helmsman/scenario.hpp"
 
+#include <algorithm>
 #include <boost/filesystem.hpp>
 #include <cmath>
 #include <sstream>
@@ -718,9 +719,9 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
     const Hull* hull;
     std::size_t x;  // offset of the hull states
     std::size_t hull_states;
-    const double* defaults;      // the signal defaults
-    const std::size_t* written;  // the signals some component writes
-    std::size_t n_written;
+    const double* defaults;    // the signal defaults
+    const std::size_t* reset;  // the signals reset to them per evaluation (see ResetSignals)
+    std::size_t n_reset;
     VesselSignals* s;
     Kinematics* k;
     Kinematics* k_before_forces;
@@ -748,9 +749,32 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
   std::vector<std::size_t> continuous_laws;  // the guidance laws with a continuous part
   bool continuous = false, any_forces = false;
   bool separate = false;  // !continuous && !any_forces && inters.empty() (Derivatives())
-  // StageDerivatives(): the T at which cmd holds held + events, NaN when it may not (Derivatives,
-  // EvaluateOutputs and ForgetStageCommands() set it NaN).
-  mutable double stage_cmd_T = std::numeric_limits<double>::quiet_NaN();
+  // StageDerivatives(): cmd holds held + the events at every T in [stage_cmd_lo, stage_cmd_hi);
+  // both NaN when it may not (Derivatives, EvaluateOutputs and ForgetStageCommands()).
+  mutable double stage_cmd_lo = std::numeric_limits<double>::quiet_NaN();
+  mutable double stage_cmd_hi = std::numeric_limits<double>::quiet_NaN();
+  // Whether every event's Apply() is constant while it is active (Event::ConstantWhileActive);
+  // then the commands change only at the events' boundaries (sorted, without repeats).
+  bool events_constant = true;
+  std::vector<double> event_bounds;
+  // The signals ResetSignals() resets, per vessel: those with a writer that does not declare
+  // that it assigns them at every call (Actuator::AssignsSignals; one writer per signal).
+  std::vector<std::vector<std::size_t>> reset_signals;
+
+  // After cmd was set to held + the events at Tn: the interval of T in which it stays so.
+  // With constant events, between the neighbouring boundaries (an event is active at T iff
+  // from <= T < to, which no T of the interval changes); else at Tn alone.
+  void HoldStageCommands(double Tn) const {
+    if (!events_constant) {
+      stage_cmd_lo = Tn;
+      stage_cmd_hi = std::nextafter(Tn, std::numeric_limits<double>::infinity());
+      return;
+    }
+    const auto hi = std::upper_bound(event_bounds.begin(), event_bounds.end(), Tn);
+    stage_cmd_hi = hi == event_bounds.end() ? std::numeric_limits<double>::infinity() : *hi;
+    stage_cmd_lo = hi == event_bounds.begin() ? -std::numeric_limits<double>::infinity() : *(hi - 1);
+  }
+  void ForgetStageCommands() const { stage_cmd_lo = stage_cmd_hi = std::numeric_limits<double>::quiet_NaN(); }
 
   // EvaluateOutputs() of `d` (defined below).
   void Evaluate(ScenarioData& d, double Tn, const std::vector<double>& xs) const;
@@ -771,12 +795,13 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
       if (Tn >= e.from && Tn < e.to) e.model->Apply(Tn, cmd);
   }
   // Every evaluation starts from the defaults. Only a signal with a writer can differ from
-  // its default (components write the signals they declare), so only those are reset.
+  // its default (components write the signals they declare), so only those are reset, and
+  // of them not those that their writer assigns at every call before anything reads them.
   HELMSMAN_HOT_INLINE VesselSignals& ResetSignals(const Ves& v) const {
     VesselSignals& s = *v.s;
     s.X = s.Y = s.N = s.K = 0;
     double* sig = s.v.data();
-    for (std::size_t k = 0; k < v.n_written; ++k) sig[v.written[k]] = v.defaults[v.written[k]];
+    for (std::size_t k = 0; k < v.n_reset; ++k) sig[v.reset[k]] = v.defaults[v.reset[k]];
     return s;
   }
   // Actuator outputs -> signals and kinematics of every vessel.
@@ -953,6 +978,7 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s), plan_(new Plan) {
   }
   const Plan::Act* act = p.acts.data();
   const Plan::Force* force = p.forces.data();
+  p.reset_signals.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vessel& v = s.vessels()[i];
     Plan::Ves pv{};
@@ -960,8 +986,19 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s), plan_(new Plan) {
     pv.x = v.hull_states.offset;
     pv.hull_states = v.hull_states.specs.size();
     pv.defaults = v.signal_defaults.v.data();
-    pv.written = v.recorded_signals.data();
-    pv.n_written = v.recorded_signals.size();
+    // A signal an actuator assigns at every call (AssignsSignals) needs no reset: Outputs()
+    // of its one writer sets it before any reader (a later actuator or the hull) sees it.
+    std::vector<std::size_t>& reset = p.reset_signals[i];
+    for (std::size_t k : v.recorded_signals) {
+      bool assigned = false;
+      for (const auto& a : v.actuators)
+        if (a.model->AssignsSignals())
+          for (const auto& w : a.model->SignalsWritten())
+            assigned = assigned || w.name == v.layout.signals[k].name;
+      if (!assigned) reset.push_back(k);
+    }
+    pv.reset = reset.data();
+    pv.n_reset = reset.size();
     pv.s = &signals[i];
     pv.k = &kin[i];
     pv.k_before_forces = &kin_before_forces[i];
@@ -979,8 +1016,14 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s), plan_(new Plan) {
     p.any_forces = p.any_forces || !v.forces.empty();
     p.ves.push_back(pv);
   }
-  for (const auto& e : s.events())
+  for (const auto& e : s.events()) {
     p.events.push_back({e.model.get(), e.model->ActiveFrom(), e.model->ActiveTo()});
+    p.events_constant = p.events_constant && e.model->ConstantWhileActive();
+    p.event_bounds.push_back(e.model->ActiveFrom());
+    p.event_bounds.push_back(e.model->ActiveTo());
+  }
+  std::sort(p.event_bounds.begin(), p.event_bounds.end());
+  p.event_bounds.erase(std::unique(p.event_bounds.begin(), p.event_bounds.end()), p.event_bounds.end());
   const auto& ins = s.interactions();
   for (std::size_t j = 0; j < ins.size(); ++j) {
     const auto& in = ins[j];
@@ -999,7 +1042,7 @@ void ScenarioData::ActuatorOutputs(double Tn, const std::vector<double>& xs) {
 }
 
 void ScenarioData::EvaluateOutputs(double Tn, const std::vector<double>& xs) {
-  plan_->stage_cmd_T = std::numeric_limits<double>::quiet_NaN();
+  plan_->ForgetStageCommands();
   plan_->Evaluate(*this, Tn, xs);
 }
 
@@ -1022,12 +1065,13 @@ void ScenarioData::StageDerivatives(double Tn, const std::vector<double>& xs, st
   const Plan& p = *plan_;
   if (p.separate) {
     // The commands are held + events at Tn, a function of Tn alone while held is unchanged:
-    // those of the last call are kept for the same Tn (RK4's second and third stages, and
-    // usually a step's first stage after the last one of the step before).
-    if (!(Tn == p.stage_cmd_T)) {
+    // those of the last call are kept while Tn stays in the interval in which they hold (the
+    // same Tn, as RK4's second and third stages; with constant events, up to the next event
+    // boundary; without events, until held changes).
+    if (!(Tn >= p.stage_cmd_lo && Tn < p.stage_cmd_hi)) {
       p.CopyHeld();
       p.ApplyEvents(Tn, cmd);
-      p.stage_cmd_T = Tn;
+      p.HoldStageCommands(Tn);
     }
     p.SeparateVessels(Tn, xs.data(), dx.data());
     return;
@@ -1036,7 +1080,7 @@ void ScenarioData::StageDerivatives(double Tn, const std::vector<double>& xs, st
   p.StateDerivatives(Tn, xs.data(), dx.data());
 }
 
-void ScenarioData::ForgetStageCommands() { plan_->stage_cmd_T = std::numeric_limits<double>::quiet_NaN(); }
+void ScenarioData::ForgetStageCommands() { plan_->ForgetStageCommands(); }
 
 void ScenarioData::DerivativesFromOutputs(double Tn, const std::vector<double>& xs, std::vector<double>& dx) {
   plan_->StateDerivatives(Tn, xs.data(), dx.data());

@@ -230,6 +230,7 @@ class Shaft : public Actuator {
     sig_ = m.Signal(kShaft);
   }
   bool ReadsKinematics() const override { return false; }
+  bool AssignsSignals() const override { return true; }  // s[sig_] = ... at every call
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override { s[sig_] = io.x[0]; }
   void Derivatives(const ActuatorIO& io, const VesselSignals&, double* dx) const override {
     double n_c = io.cmd[cmd_] / 60.0;  // rev/s

@@ -47,6 +47,8 @@ class MmgPropeller : public Actuator {
   PropellerStateResult State(const ActuatorIO& io) const {
     return PropellerState(p_, io.kin.u * U0_, io.kin.v * U0_, io.kin.r * U0_ / L_, Rps(io));
   }
+  // Outputs() assigns all four of its signals at every call (the thrust is added to s.X).
+  bool AssignsSignals() const override { return true; }
   // io.kin holds the hull's states here (u, v, r before any speed override: none for MMG).
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
     const PropellerStateResult st = State(io);

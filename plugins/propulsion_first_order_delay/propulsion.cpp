@@ -32,6 +32,10 @@ constexpr const char* kSpeedCommand = "speed";
 ChannelSpec SpeedCommand() { return {kSpeedCommand, "u1", std::nan("")}; }
 
 class SpeedPlant : public Actuator {
+ public:
+  // Every plant's Outputs() is one SetSpeed() call, which assigns both signals.
+  bool AssignsSignals() const override { return true; }
+
  protected:
   static std::vector<ChannelSpec> SpeedSignals() {
     return {{ThesisHullSignals::kSpeedSet, "1", 0.0}, {ThesisHullSignals::kSpeedU, "u1", 0.0}};

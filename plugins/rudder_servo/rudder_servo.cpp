@@ -39,6 +39,7 @@ class RudderServo : public Actuator {
     io_.sig = m.Signal(io_.signal);
   }
   bool ReadsKinematics() const override { return false; }
+  bool AssignsSignals() const override { return true; }  // s[sig] = ... at every call
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
     s[io_.sig] = io.x[0] * kDegToRad;  // D2 = DEGRAD(1,1,D2D)
   }
@@ -86,6 +87,7 @@ class RudderStep : public Actuator {
   std::vector<ChannelSpec> SignalsWritten() const override { return {{io_.signal, "rad", 0.0}}; }
   void Connect(const ChannelMap& m) override { io_.sig = m.Signal(io_.signal); }
   bool ReadsKinematics() const override { return false; }
+  bool AssignsSignals() const override { return true; }  // s[sig] = ... at every call
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
     s[io_.sig] = io.T >= at_ ? angle_ : 0.0;
   }
@@ -110,6 +112,7 @@ class RudderRamp : public Actuator {
   std::vector<ChannelSpec> SignalsWritten() const override { return {{io_.signal, "rad", 0.0}}; }
   void Connect(const ChannelMap& m) override { io_.sig = m.Signal(io_.signal); }
   bool ReadsKinematics() const override { return false; }
+  bool AssignsSignals() const override { return true; }  // s[sig] = ... at every call
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
     const double ramp = io.T > start_ ? io.T - start_ : 0.0;  // DSL RAMP(t0)
     double d = ramp * rate_ * kDegToRad;

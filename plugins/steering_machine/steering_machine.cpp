@@ -28,6 +28,7 @@ class SteeringMachine : public Actuator {
     sig_ = m.Signal(p_.signal);
   }
   bool ReadsKinematics() const override { return false; }
+  bool AssignsSignals() const override { return true; }  // s[sig_] = ... at every call
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override { s[sig_] = io.x[0] * kDegToRad; }
   void Derivatives(const ActuatorIO& io, const VesselSignals&, double* dx) const override {
     const double target = Limit(-p_.stops_deg, p_.stops_deg, io.cmd[cmd_]);

@@ -230,6 +230,30 @@ std::string KinematicsUnread(const Actuator& a, const CheckContext& c, const dou
   return "";
 }
 
+// An actuator that declares AssignsSignals(): its outputs with every signal it writes NaN
+// beforehand are bitwise those with the signals as they are (an output that adds to its
+// signal, or leaves it alone on some calls, keeps the NaN), or why not.
+std::string SignalsAssigned(const Actuator& a, const CheckContext& c, const ActuatorIO& io,
+                            const std::vector<std::pair<std::size_t, std::string>>& written,
+                            const VesselSignals& sig) {
+  VesselSignals s1 = sig, s2 = sig;
+  for (const auto& w : written) s2.v[w.first] = kNaN;
+  try {
+    a.Outputs(io, s1);
+    a.Outputs(io, s2);
+  } catch (const std::exception& e) {
+    return c.Describe() + " declares AssignsSignals(); with its signals NaN beforehand: " + e.what();
+  }
+  for (const auto& w : written) {
+    const std::size_t k = w.first;
+    if (std::memcmp(&s1.v[k], &s2.v[k], sizeof(double)) != 0)
+      return c.Describe() + " declares AssignsSignals(), but its signal '" + w.second +
+             "' depends on what it held before Outputs(): " + FormatNumber(s2.v[k]) +
+             " with NaN beforehand, " + FormatNumber(s1.v[k]) + " without";
+  }
+  return "";
+}
+
 WorldView WithNanSpeed(const WorldView& w, std::size_t vessel) {
   WorldView out = w;
   out.vessels[vessel].kin.u = kNaN;
@@ -467,6 +491,14 @@ std::string NanInputsNamed(const Subject& s) {
         fails.push_back(KinematicsUnread(*slot.model, c, x0.data() + slot.states.offset,
                                          slot.states.specs.size(), mem, d->cmd[vi], d->kin[vi],
                                          d->signals[vi]));
+      }
+      if (slot.model->AssignsSignals()) {  // the evaluation does not reset its signals
+        std::vector<std::pair<std::size_t, std::string>> written;
+        for (const auto& w : slot.model->SignalsWritten())
+          written.emplace_back(v.layout.SignalIndex(w.name), w.name);
+        fails.push_back(SignalsAssigned(
+            *slot.model, c, ActuatorIO{0.0, x0.data() + slot.states.offset, mem, d->cmd[vi], d->kin[vi]},
+            written, d->signals[vi]));
       }
       for (const auto& cs : slot.model->CommandsRead()) {
         const std::size_t k = v.layout.CommandIndex(cs.name);

@@ -78,6 +78,21 @@ TEST(ConformanceProof, FalseReadsKinematicsDeclarationFailsNanInputsNamed) {
   EXPECT_EQ(helmsman_conformance::FiniteDerivatives(s), "");
 }
 
+// An actuator that adds to its signal but declares AssignsSignals(): Simulate() would not
+// reset the signal between evaluations, so the angle would grow at every stage. Check 5 sets
+// the signal NaN before Outputs() and finds the NaN still there (NaN + d = NaN).
+TEST(ConformanceProof, FalseAssignsSignalsDeclarationFailsNanInputsNamed) {
+  Work w;
+  Subject s;
+  ASSERT_EQ(helmsman_conformance::Build(BadType("signal_accumulator"), HELMSMAN_SOURCE_DIR, BadHost(),
+                                        w.dir.str(), s),
+            "");
+  EXPECT_EQ(helmsman_conformance::NanInputsNamed(s),
+            "vessel 'A', actuator 'signal_accumulator' (type signal_accumulator) declares AssignsSignals(), "
+            "but its signal 'rudder_rad' depends on what it held before Outputs(): nan with NaN beforehand, "
+            "0 without");
+}
+
 TEST(ConformanceProof, NanFromFiniteInputsFailsAtThePerturbedState) {
   Work w;
   Subject s;

@@ -199,7 +199,7 @@ TEST(Cli, ScenarioPluginWithWrongAbi) {
   auto r = RunCommand(kCli + " run " + ShellQuote(f) + " --out " + ShellQuote(cwd / "out"), cwd.str());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, std::string(TEST_PLUGIN_WRONG_ABI) +
-                       ": built against plugin ABI 99, framework is ABI 6; rebuild the plugin\n");
+                       ": built against plugin ABI 99, framework is ABI 7; rebuild the plugin\n");
   EXPECT_EQ(cwd.Entries(), std::vector<std::string>{"abi.yaml"});
 }
 

@@ -66,7 +66,7 @@ TEST(PluginLoading, NoManifest) {
 TEST(PluginLoading, WrongAbiVersion) {
   PluginHost host;
   EXPECT_EQ(LoadError(host, kWrongAbi),
-            kWrongAbi + ": built against plugin ABI 99, framework is ABI 6; rebuild the plugin");
+            kWrongAbi + ": built against plugin ABI 99, framework is ABI 7; rebuild the plugin");
   EXPECT_TRUE(host.libraries().empty());
 }
 

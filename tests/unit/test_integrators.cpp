@@ -177,13 +177,14 @@ TEST(Events, PulseWindowAndTheCommandsAroundIt) {
   }
 }
 
-// StageDerivatives() (Simulate's stages) keeps the commands of its last call for the same T
-// and recomputes them for any other T: in the same order of calls, it must give bitwise the
-// derivatives and commands of Derivatives(), across the pulse's edges, at a T repeated as
-// RK4's second and third stages are, and after the held command changes (with
-// ForgetStageCommands(), as Simulate() calls it after a guidance sample). Without the
-// forgetting, the same T keeps the commands it had: the test shows what the call is for.
-TEST(Events, StageDerivativesKeepCommandsOnlyForTheSameT) {
+// StageDerivatives() (Simulate's stages) keeps the commands of its last call while they
+// hold: with command pulses only (ConstantWhileActive), up to the next pulse edge. In the
+// same order of calls it must give bitwise the derivatives and commands of Derivatives(),
+// across the pulse's edges, at a T repeated as RK4's second and third stages are, at a new
+// T between two edges, and after the held command changes (with ForgetStageCommands(), as
+// Simulate() calls it after a guidance sample changed it). Without the forgetting, the
+// commands stay until the next edge: the test shows what the call is for.
+TEST(Events, StageDerivativesKeepCommandsBetweenPulseEdges) {
   TempDir dir;
   const std::string path = PulseScenario(dir, "");
   auto s = helmsman::Scenario::Load(path, Host());
@@ -202,22 +203,84 @@ TEST(Events, StageDerivativesKeepCommandsOnlyForTheSameT) {
     EXPECT_EQ(fresh->cmd[0][0], c[1]) << "T = " << c[0];
     EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0) << "T = " << c[0];
   }
-  // A new held command, at the T of the last call: kept without the forgetting...
+  // A new held command: without the forgetting, the last call's commands (held 10) stay at
+  // its T and at any T before the pulse's start, T < 0.5...
   stage->held[0][0] = 20.0;
   fresh->held[0][0] = 20.0;
   stage->StageDerivatives(0.25, x, a);
   EXPECT_EQ(stage->cmd[0][0], 10.0);
-  // ...and taken with it, as Derivatives() takes it.
-  stage->ForgetStageCommands();
-  stage->StageDerivatives(0.25, x, a);
-  fresh->Derivatives(0.25, x, b);
+  stage->StageDerivatives(0.49, x, a);
+  EXPECT_EQ(stage->cmd[0][0], 10.0);
+  // ...and are computed again past an edge: after the pulse, the new held command.
+  stage->StageDerivatives(0.8, x, a);
   EXPECT_EQ(stage->cmd[0][0], 20.0);
+  // With the forgetting, taken at once, as Derivatives() takes it.
+  stage->held[0][0] = 25.0;
+  fresh->held[0][0] = 25.0;
+  stage->ForgetStageCommands();
+  stage->StageDerivatives(0.9, x, a);
+  fresh->Derivatives(0.9, x, b);
+  EXPECT_EQ(stage->cmd[0][0], 25.0);
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
   // Derivatives() forgets them too: a stage call after it recomputes.
   stage->held[0][0] = 15.0;
   stage->Derivatives(0.3, x, b);
-  stage->StageDerivatives(0.25, x, a);
+  stage->StageDerivatives(0.9, x, a);
   EXPECT_EQ(stage->cmd[0][0], 15.0);
+}
+
+namespace {
+// An event whose value changes while it is active (it does not declare ConstantWhileActive):
+// rudder_deg += 100 (T - 0.5) for T >= 0.5.
+class RampEvent : public helmsman::Event {
+ public:
+  std::vector<helmsman::ChannelSpec> CommandsWritten() const override { return {{"rudder_deg", "deg", 0}}; }
+  void Connect(const helmsman::ChannelMap& m) override { slot_ = m.Command("rudder_deg"); }
+  void Apply(double T, std::vector<helmsman::Commands>& cmds) const override {
+    if (T >= 0.5) cmds[0][slot_] += 100 * (T - 0.5);
+  }
+  std::string Describe() const override { return "test ramp"; }
+  double ActiveFrom() const override { return 0.5; }
+
+ private:
+  std::size_t slot_ = 0;
+};
+}  // namespace
+
+// With an event that is not constant while active, StageDerivatives() keeps the commands for
+// the same T alone: each new T gets the event's value there, bitwise as Derivatives().
+TEST(Events, StageDerivativesKeepCommandsOnlyForTheSameTWithAnyOtherEvent) {
+  helmsman::PluginHost host;
+  host.LoadDirectory(HELMSMAN_PLUGIN_DIR);
+  host.registry().Add<helmsman::Event>("test_ramp",
+                                       [](const helmsman::ConfigNode&, const helmsman::BuildContext&) {
+                                         return std::make_unique<RampEvent>();
+                                       });
+  TempDir dir;
+  const std::string path = PulseScenario(dir, "  - {type: test_ramp, vessel: A}\n");
+  auto s = helmsman::Scenario::Load(path, host);
+  auto stage = s->AllocateData();
+  auto fresh = s->AllocateData();
+  std::vector<double> x = stage->x;
+  x[6] = 3.0;
+  std::vector<double> a(s->state_size()), b(s->state_size());
+  // The pulse (-10) and the ramp: -10 + 100 (T - 0.5) in the pulse, 10 + 100 (T - 0.5) after.
+  const double cases[][2] = {{0.25, 10.0},
+                             {0.6, -10.0 + 100 * (0.6 - 0.5)},
+                             {0.6, -10.0 + 100 * (0.6 - 0.5)},
+                             {0.7, -10.0 + 100 * (0.7 - 0.5)},
+                             {0.8, 10.0 + 100 * (0.8 - 0.5)},
+                             {0.9, 10.0 + 100 * (0.9 - 0.5)}};
+  for (const auto& c : cases) {
+    stage->StageDerivatives(c[0], x, a);
+    fresh->Derivatives(c[0], x, b);
+    EXPECT_EQ(stage->cmd[0][0], c[1]) << "T = " << c[0];
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0) << "T = " << c[0];
+  }
+  // At the same T the last call's commands stay (held changed, not forgotten).
+  stage->held[0][0] = 20.0;
+  stage->StageDerivatives(0.9, x, a);
+  EXPECT_EQ(stage->cmd[0][0], 10.0 + 100 * (0.9 - 0.5));
 }
 
 // Readers that read only the vessels' states (ReadsStatesOnly, model.hpp) let Simulate()

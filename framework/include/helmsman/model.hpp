@@ -249,6 +249,12 @@ class Actuator {
     (void)s;
     (void)dxdT;
   }
+  // Whether Outputs() assigns every signal of SignalsWritten() at every call (s[k] = ...,
+  // whatever s[k] held before; not s[k] += ..., and not only on some calls). The evaluation
+  // then does not reset those signals to their defaults before the actuators run. The
+  // conformance suite checks the declaration: with those signals NaN beforehand, its outputs
+  // must be bitwise those with the defaults. The default, false, is always correct.
+  virtual bool AssignsSignals() const { return false; }
   // Whether Outputs() or Derivatives() read io.kin. An actuator that reads only T, its
   // states, commands, memory and signals returns false. When no actuator of a vessel reads
   // its kinematics and nothing else in an evaluation does (no continuous guidance, force
@@ -430,6 +436,12 @@ class Event {
   // call it there (a command pulse, a step). The default: active at every T.
   virtual double ActiveFrom() const { return -std::numeric_limits<double>::infinity(); }
   virtual double ActiveTo() const { return std::numeric_limits<double>::infinity(); }
+  // Whether Apply() writes the same values at every T in [ActiveFrom(), ActiveTo()) (given
+  // the same commands before it): a pulse or a step, not a ramp. When every event of a run
+  // says so, the commands of an integrator stage are a function of which events are active,
+  // and Simulate() reuses them between the events' boundaries instead of applying the events
+  // at every stage. The default, false, is always correct.
+  virtual bool ConstantWhileActive() const { return false; }
 
   // Checked entry point (CheckContext above); `vessel` is the index of the event's vessel.
   void CheckedApply(const CheckContext& c, double T, std::size_t vessel, std::vector<Commands>& cmds) const;

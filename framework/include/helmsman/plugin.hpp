@@ -27,8 +27,9 @@
 
 // 3: declared command and signal channels; 4: Event::ActiveFrom/ActiveTo and
 // Sensor/Monitor/GuidanceLaw::ReadsStatesOnly (the vtables grew); 5: Actuator::ReadsKinematics;
-// 6: HullGeometry holds URDF terms only (joints, extensions) instead of rudder fields.
-#define HELMSMAN_PLUGIN_ABI_VERSION 6
+// 6: HullGeometry holds URDF terms only (joints, extensions) instead of rudder fields;
+// 7: Event::ConstantWhileActive and Actuator::AssignsSignals (the vtables grew).
+#define HELMSMAN_PLUGIN_ABI_VERSION 7
 
 #define HELMSMAN_STR2(x) #x
 #define HELMSMAN_STR(x) HELMSMAN_STR2(x)

@@ -16,3 +16,8 @@ nan_when_turning:
       hull: ../../../hulls/mariner/mariner.yaml
       actuators: [{type: rudder_servo}]
       forces: [{type: nan_when_turning}]
+signal_accumulator:
+  vessels:
+    - name: A
+      hull: ../../../hulls/mariner/mariner.yaml
+      actuators: [{type: signal_accumulator}]

@@ -7,6 +7,8 @@
 //                        (r = 0), NaN once |r| > 0.01 (the perturbed state has r = -0.05);
 //   kinematics_liar      an Actuator whose state follows the vessel's surge speed (it reads
 //                        io.kin.u) but which declares ReadsKinematics() false;
+//   signal_accumulator   an Actuator that adds its rudder angle to its signal (s[k] += ...)
+//                        but declares AssignsSignals();
 //   undocumented_monitor a Monitor without an entry in conformance.yaml.
 #include <cmath>
 
@@ -45,6 +47,23 @@ class KinematicsLiar : public Actuator {
   }
 };
 
+class SignalAccumulator : public Actuator {
+ public:
+  std::vector<ChannelSpec> CommandsRead() const override { return {{"rudder_deg", "deg", 0.0}}; }
+  std::vector<ChannelSpec> SignalsWritten() const override { return {{"rudder_rad", "rad", 0.0}}; }
+  void Connect(const ChannelMap& m) override {
+    cmd_ = m.Command("rudder_deg");
+    sig_ = m.Signal("rudder_rad");
+  }
+  bool AssignsSignals() const override { return true; }  // the defect
+  void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
+    s[sig_] += io.cmd[cmd_] * kRadPerDeg;  // right only on a signal reset to 0 before
+  }
+
+ private:
+  std::size_t cmd_ = 0, sig_ = 0;
+};
+
 class NanWhenTurning : public ForceModel {
  public:
   void Apply(double, const Kinematics& kin, const RunMemory*, VesselSignals& s) const override {
@@ -63,6 +82,9 @@ void Register(Registry& r) {
   });
   r.Add<Actuator>("kinematics_liar",
                   [](const ConfigNode&, const BuildContext&) { return std::make_unique<KinematicsLiar>(); });
+  r.Add<Actuator>("signal_accumulator", [](const ConfigNode&, const BuildContext&) {
+    return std::make_unique<SignalAccumulator>();
+  });
   r.Add<ForceModel>("nan_when_turning", [](const ConfigNode&, const BuildContext&) {
     return std::make_unique<NanWhenTurning>();
   });

@@ -690,9 +690,11 @@ std::unique_ptr<ScenarioData> Scenario::AllocateData() const { return std::make_
 
 #if defined(__GNUC__)
 #define HELMSMAN_HOT_INLINE __attribute__((always_inline)) inline
+#define HELMSMAN_NOINLINE __attribute__((noinline))
 #define HELMSMAN_HIDDEN __attribute__((visibility("hidden")))
 #else
 #define HELMSMAN_HOT_INLINE inline
+#define HELMSMAN_NOINLINE
 #define HELMSMAN_HIDDEN
 #endif
 
@@ -778,6 +780,13 @@ struct HELMSMAN_HIDDEN ScenarioData::Plan {
 
   // EvaluateOutputs() of `d` (defined below).
   void Evaluate(ScenarioData& d, double Tn, const std::vector<double>& xs) const;
+  // StageDerivatives()' refresh of the commands (rare: at event edges and after guidance
+  // changed them), out of line.
+  HELMSMAN_NOINLINE void RefreshStageCommands(double Tn, std::vector<Commands>& cmd) const {
+    CopyHeld();
+    ApplyEvents(Tn, cmd);
+    HoldStageCommands(Tn);
+  }
   // The held commands into cmd.
   HELMSMAN_HOT_INLINE void CopyHeld() const {
     for (const Ves& v : ves) {
@@ -1068,11 +1077,7 @@ void ScenarioData::StageDerivatives(double Tn, const std::vector<double>& xs, st
     // those of the last call are kept while Tn stays in the interval in which they hold (the
     // same Tn, as RK4's second and third stages; with constant events, up to the next event
     // boundary; without events, until held changes).
-    if (!(Tn >= p.stage_cmd_lo && Tn < p.stage_cmd_hi)) {
-      p.CopyHeld();
-      p.ApplyEvents(Tn, cmd);
-      p.HoldStageCommands(Tn);
-    }
+    if (!(Tn >= p.stage_cmd_lo && Tn < p.stage_cmd_hi)) p.RefreshStageCommands(Tn, cmd);
     p.SeparateVessels(Tn, xs.data(), dx.data());
     return;
   }

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "helmsman/units.hpp"
 
@@ -44,9 +45,10 @@ struct StepWork {
 // also multiplies x by 1 and adds the zero coefficients' products (0*dt)*k_j; neither can
 // change a finite non-zero sum (x*1 == x; s + (+-0) == s for s != 0), so they are left
 // out: the results are bitwise odeint's except possibly for the sign of a zero.
-template <class F>
+// N > 0: the state has N elements, a constant (the loops are then unrolled); N = 0: any size.
+template <std::size_t N, class F>
 HELMSMAN_SCALAR_LOOPS void StepRk4(F& f, double T, double h, std::vector<double>& x, StepWork& w) {
-  const std::size_t n = x.size();
+  const std::size_t n = N ? N : x.size();
   w.Size(n);
   const double *k1 = w.k1.data(), *k2 = w.k2.data(), *k3 = w.k3.data(), *k4 = w.k4.data();
   double* t = w.t.data();
@@ -65,24 +67,24 @@ HELMSMAN_SCALAR_LOOPS void StepRk4(F& f, double T, double h, std::vector<double>
 
 // Runge-Kutta-Gill exactly as the thesis's RKLDEQ (seed lines 3930-4160), including its
 // Q registers (Gill's round-off compensation). Derivatives at x, x+h/2, x+h/2, x+h.
-template <class F>
-HELMSMAN_SCALAR_LOOPS void StepGill(F& f, double T, double h, std::vector<double>& y, StepWork& w) {
-  const std::size_t n = y.size();
+template <std::size_t N, class F>
+HELMSMAN_SCALAR_LOOPS void StepGill(F& f, double T, double h, std::vector<double>& yv, StepWork& w) {
+  const std::size_t n = N ? N : yv.size();
   w.Size(n);
-  std::fill(w.q.begin(), w.q.end(), 0.0);
-  double *q = w.q.data(), *k = w.k1.data();
+  double *q = w.q.data(), *k = w.k1.data(), *y = yv.data();
+  for (std::size_t l = 0; l < n; ++l) q[l] = 0.0;
   const double h2 = h / 2, h3 = 2 * h, h6 = h / 6;
   const double a[3] = {0.5, 0.2928932188134525, 1.7071067811865475};
   const double xs[3] = {T, T + h2, T + h2};
   for (int stage = 0; stage < 3; ++stage) {
-    f(xs[stage], y, w.k1, stage == 0);
+    f(xs[stage], yv, w.k1, stage == 0);
     const double A = a[stage];
     for (std::size_t l = 0; l < n; ++l) {  // label 5 of RKLDEQ
       y[l] += A * (h * k[l] - q[l]);
       q[l] = h3 * A * k[l] + (1 - 3 * A) * q[l];
     }
   }
-  f(T + h, y, w.k1, false);
+  f(T + h, yv, w.k1, false);
   for (std::size_t i = 0; i < n; ++i) y[i] += h6 * k[i] - q[i] / 3;  // label 4
 }
 
@@ -124,10 +126,10 @@ template <class F>
 void StepWith(Scheme s, F& f, double T, double h, std::vector<double>& x, StepWork& w) {
   switch (s) {
     case Scheme::kRk4:
-      StepRk4(f, T, h, x, w);
+      StepRk4<0>(f, T, h, x, w);
       return;
     case Scheme::kGill:
-      StepGill(f, T, h, x, w);
+      StepGill<0>(f, T, h, x, w);
       return;
     case Scheme::kTrapz:
       StepTrapz(f, T, h, x, w);
@@ -136,6 +138,38 @@ void StepWith(Scheme s, F& f, double T, double h, std::vector<double>& x, StepWo
       StepEuler(f, T, h, x, w);
       return;
   }
+}
+
+// Simulate()'s step: the scheme for a state of n elements, chosen once per run. RK4 and
+// RK-Gill (the schemes of most runs) have a copy per size up to kFixedSizes, with the size a
+// constant: the same arithmetic in the same order (bitwise the same results), without a
+// loop counter per element.
+template <class F>
+using StepFn = void (*)(F&, double, double, std::vector<double>&, StepWork&);
+constexpr std::size_t kFixedSizes = 16;
+
+template <class F, std::size_t... I>
+StepFn<F> FixedStep(Scheme s, std::size_t n, std::index_sequence<I...>) {
+  StepFn<F> fn = nullptr;
+  if (s == Scheme::kRk4) ((n == I + 1 ? (fn = &StepRk4<I + 1, F>) : fn), ...);
+  if (s == Scheme::kGill) ((n == I + 1 ? (fn = &StepGill<I + 1, F>) : fn), ...);
+  return fn;
+}
+
+template <class F>
+StepFn<F> PickStep(Scheme s, std::size_t n) {
+  if (StepFn<F> fn = FixedStep<F>(s, n, std::make_index_sequence<kFixedSizes>{})) return fn;
+  switch (s) {
+    case Scheme::kRk4:
+      return &StepRk4<0, F>;
+    case Scheme::kGill:
+      return &StepGill<0, F>;
+    case Scheme::kTrapz:
+      return &StepTrapz<F>;
+    case Scheme::kEuler:
+      return &StepEuler<F>;
+  }
+  return &StepRk4<0, F>;
 }
 
 // The public steppers: the same templates behind a DerivFn.
@@ -358,6 +392,7 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
       d.StageDerivatives(T, x, dx);
   };
   StepWork work;
+  const StepFn<decltype(deriv)> step = PickStep<decltype(deriv)>(scheme, d.x.size());
   RunResult res;
   d.ForgetStageCommands();  // the caller may have set held or cmd
   try {
@@ -436,7 +471,7 @@ RunResult Simulate(const Scenario& s, ScenarioData& d, Recorder* rec,
             vs[i].forces[f2].model->BeginStep(d.T, d.kin[i], d.force_memory[i][f2].get());
         if (!memoryless) valid = false;
       }
-      StepWith(scheme, deriv, d.T, h, d.x, work);
+      step(deriv, d.T, h, d.x, work);
       valid = false;
       const double Tn = (d.step + 1) * h;
       // NaN, Inf or blow-up: |x| <= limit is false for all three (with the limit capped at

@@ -283,6 +283,43 @@ TEST(Events, StageDerivativesKeepCommandsOnlyForTheSameTWithAnyOtherEvent) {
   EXPECT_EQ(stage->cmd[0][0], 10.0 + 100 * (0.9 - 0.5));
 }
 
+// Simulate() steps RK4 and RK-Gill with a copy of the scheme per state size up to 16 (the
+// size a constant) and the general loop beyond. Both must be the public steppers' arithmetic
+// bit for bit: 1, 2 and 3 Mariners with their servos (7, 14 and 21 states: two fixed sizes and
+// the general loop), each with its own rudder command, 50 steps against MakeStepper's scheme
+// on ScenarioData::Derivatives.
+TEST(Integrators, SimulateStepsAreThePublicSteppersBitForBit) {
+  TempDir dir;
+  for (int n = 1; n <= 3; ++n) {
+    std::string yaml = "scenario: sizes\ntime: {integrator: rk4, dt_T: 0.04, t_end_T: 2.0}\nvessels:\n";
+    for (int i = 0; i < n; ++i)
+      yaml += "  - name: V" + std::to_string(i) + "\n    hull: \"" +
+              SourcePath("hulls/mariner/mariner.yaml") + "\"\n    initial: {y_L: " + std::to_string(3 * i) +
+              "}\n    commands: {rudder_deg: " + std::to_string(5 + 10 * i) +
+              "}\n    actuators:\n      - {type: rudder_servo}\n";
+    const std::string path = dir / ("sizes" + std::to_string(n) + ".yaml");
+    WriteFile(path, yaml);
+    for (const char* scheme : {"rk4", "rk_gill"}) {
+      auto s = helmsman::Scenario::Load(path, Host(), {std::string("time.integrator=") + scheme});
+      ASSERT_EQ(s->state_size(), static_cast<std::size_t>(7 * n));
+      auto sim = s->AllocateData();
+      const helmsman::RunResult r = helmsman::Simulate(*s, *sim, nullptr);
+      ASSERT_EQ(r.steps, 50);
+      auto ref = s->AllocateData();
+      auto st = helmsman::MakeStepper(scheme);
+      std::vector<double> x = ref->x;
+      const helmsman::DerivFn f = [&](double T, const std::vector<double>& xs, std::vector<double>& dx) {
+        ref->Derivatives(T, xs, dx);
+      };
+      for (long k = 0; k < r.steps; ++k) st->Step(f, k * 0.04, 0.04, x);
+      ASSERT_EQ(r.final_state.size(), x.size());
+      EXPECT_EQ(std::memcmp(r.final_state.data(), x.data(), x.size() * sizeof(double)), 0)
+          << n << " vessels, " << scheme;
+      EXPECT_NE(x[5], 0.0);  // the ship turned: the comparison is not of two initial states
+    }
+  }
+}
+
 // Readers that read only the vessels' states (ReadsStatesOnly, model.hpp) let Simulate()
 // skip the evaluation at T_k of a step it does not record. Skipping must change no number:
 // a run without a recorder (the evaluation at T_k skipped at every step but the last) ends

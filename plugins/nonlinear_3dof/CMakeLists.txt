@@ -21,3 +21,8 @@ if(HELMSMAN_BUILD_TESTS)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     PROPERTIES LABELS unit TIMEOUT 120)
 endif()
+# No SLP vectorisation: the integrator writes the stage state element by element, and a
+# 16-byte load of two of its elements (v and r, which SLP makes) cannot be forwarded from
+# two 8-byte stores: it waits for them to reach the cache, on the critical path of every
+# evaluation (tools/bench/README.md, seventh pass: -2 to -4 % of the time).
+target_compile_options(nonlinear_3dof PRIVATE -fno-tree-slp-vectorize)

@@ -213,7 +213,8 @@ Expansion::Primes Expansion::ToPrime(double u, double v, double r) const {
   p.u = (conv_.surge_perturbation ? u - conv_.u0 : u) / p.U;
   p.v = v / p.U;
   p.r = r / p.U;  // r [rad/T] = r_dim L/u1, so r' = r_dim L/U = r/(U/u1)
-  p.u_total = u / p.U;
+  // u/U enters only the explicit rigid-body terms: a division per evaluation saved without them.
+  p.u_total = conv_.rigid_body_coriolis ? u / p.U : 0.0;
   return p;
 }
 

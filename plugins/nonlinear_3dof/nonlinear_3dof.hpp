@@ -53,6 +53,8 @@ class Expansion {
   const std::array<double, 9>& M() const { return M_; }
 
   // Primed motion variables from the model's states (u, v in units of u1, r in rad/T).
+  // u_total = u/U is computed only with conventions.rigid_body_coriolis (it enters only those
+  // terms); it is 0 otherwise.
   struct Primes {
     double U, u, v, r, u_total;
   };

@@ -1028,8 +1028,10 @@ ScenarioData::ScenarioData(const Scenario& s) : scenario_(s), plan_(new Plan) {
   for (const auto& e : s.events()) {
     p.events.push_back({e.model.get(), e.model->ActiveFrom(), e.model->ActiveTo()});
     p.events_constant = p.events_constant && e.model->ConstantWhileActive();
-    p.event_bounds.push_back(e.model->ActiveFrom());
-    p.event_bounds.push_back(e.model->ActiveTo());
+    // A NaN bound makes the event never active (Tn >= NaN and Tn < NaN are false): it bounds
+    // no interval, and it could not be sorted.
+    for (double b : {e.model->ActiveFrom(), e.model->ActiveTo()})
+      if (!std::isnan(b)) p.event_bounds.push_back(b);
   }
   std::sort(p.event_bounds.begin(), p.event_bounds.end());
   p.event_bounds.erase(std::unique(p.event_bounds.begin(), p.event_bounds.end()), p.event_bounds.end());

@@ -45,12 +45,15 @@ struct Work {
   helmsman_test::TempDir dir;
 };
 
+// The Subject of one type of the broken plugin, in w's directory ("" when it was built).
+std::string BuildBad(const std::string& type, const Work& w, Subject& s) {
+  return helmsman_conformance::Build(BadType(type), HELMSMAN_SOURCE_DIR, BadHost(), w.dir.str(), s);
+}
+
 TEST(ConformanceProof, HiddenMutableStateFailsTwoRunsIdentical) {
   Work w;
   Subject s;
-  ASSERT_EQ(helmsman_conformance::Build(BadType("hidden_state_rudder"), HELMSMAN_SOURCE_DIR, BadHost(),
-                                        w.dir.str(), s),
-            "");
+  ASSERT_EQ(BuildBad("hidden_state_rudder", w, s), "");
   // The counter reaches the rudder signal at 1e-9 rad per call, and so the sway and yaw of
   // the second run: the very first recorded row after T = 0 differs somewhere.
   const std::string m = helmsman_conformance::TwoRunsIdentical(s);
@@ -69,9 +72,7 @@ TEST(ConformanceProof, HiddenMutableStateFailsTwoRunsIdentical) {
 TEST(ConformanceProof, FalseReadsKinematicsDeclarationFailsNanInputsNamed) {
   Work w;
   Subject s;
-  ASSERT_EQ(
-      helmsman_conformance::Build(BadType("kinematics_liar"), HELMSMAN_SOURCE_DIR, BadHost(), w.dir.str(), s),
-      "");
+  ASSERT_EQ(BuildBad("kinematics_liar", w, s), "");
   EXPECT_EQ(helmsman_conformance::NanInputsNamed(s),
             "vessel 'A', actuator 'kinematics_liar' (type kinematics_liar) declares ReadsKinematics() false, "
             "but its derivatives change when its kinematics are NaN");
@@ -84,9 +85,7 @@ TEST(ConformanceProof, FalseReadsKinematicsDeclarationFailsNanInputsNamed) {
 TEST(ConformanceProof, FalseAssignsSignalsDeclarationFailsNanInputsNamed) {
   Work w;
   Subject s;
-  ASSERT_EQ(helmsman_conformance::Build(BadType("signal_accumulator"), HELMSMAN_SOURCE_DIR, BadHost(),
-                                        w.dir.str(), s),
-            "");
+  ASSERT_EQ(BuildBad("signal_accumulator", w, s), "");
   EXPECT_EQ(helmsman_conformance::NanInputsNamed(s),
             "vessel 'A', actuator 'signal_accumulator' (type signal_accumulator) declares AssignsSignals(), "
             "but its signal 'rudder_rad' depends on what it held before Outputs(): nan with NaN beforehand, "
@@ -96,9 +95,7 @@ TEST(ConformanceProof, FalseAssignsSignalsDeclarationFailsNanInputsNamed) {
 TEST(ConformanceProof, NanFromFiniteInputsFailsAtThePerturbedState) {
   Work w;
   Subject s;
-  ASSERT_EQ(helmsman_conformance::Build(BadType("nan_when_turning"), HELMSMAN_SOURCE_DIR, BadHost(),
-                                        w.dir.str(), s),
-            "");
+  ASSERT_EQ(BuildBad("nan_when_turning", w, s), "");
   const std::string m = helmsman_conformance::FiniteDerivatives(s);
   // Finite at rest (r = 0); at the perturbed state r = 0 - 0.05 and sqrt(1e-4 - 0.0025) is NaN.
   EXPECT_EQ(
@@ -113,8 +110,7 @@ TEST(ConformanceProof, NanFromFiniteInputsFailsAtThePerturbedState) {
 TEST(ConformanceProof, TypeWithoutMinimalConfigurationFailsToBuild) {
   Work w;
   Subject s;
-  const std::string m = helmsman_conformance::Build(BadType("undocumented_monitor"), HELMSMAN_SOURCE_DIR,
-                                                    BadHost(), w.dir.str(), s);
+  const std::string m = BuildBad("undocumented_monitor", w, s);
   EXPECT_TRUE(Contains(m,
                        "Monitor undocumented_monitor (libhelmsman_plugin_conformance_bad.so) has no minimal "
                        "configuration: "))

@@ -20,7 +20,8 @@ using namespace helmsman;
 
 constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
-class HiddenStateRudder : public Actuator {
+// A rudder from rudder_deg to rudder_rad: the channels of the two rudders below.
+class RudderChannels : public Actuator {
  public:
   std::vector<ChannelSpec> CommandsRead() const override { return {{"rudder_deg", "deg", 0.0}}; }
   std::vector<ChannelSpec> SignalsWritten() const override { return {{"rudder_rad", "rad", 0.0}}; }
@@ -28,12 +29,18 @@ class HiddenStateRudder : public Actuator {
     cmd_ = m.Command("rudder_deg");
     sig_ = m.Signal("rudder_rad");
   }
+
+ protected:
+  std::size_t cmd_ = 0, sig_ = 0;
+};
+
+class HiddenStateRudder : public RudderChannels {
+ public:
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
     s[sig_] = io.cmd[cmd_] * kRadPerDeg + 1e-9 * static_cast<double>(calls_++);  // the defect
   }
 
  private:
-  std::size_t cmd_ = 0, sig_ = 0;
   mutable long calls_ = 0;
 };
 
@@ -47,21 +54,12 @@ class KinematicsLiar : public Actuator {
   }
 };
 
-class SignalAccumulator : public Actuator {
+class SignalAccumulator : public RudderChannels {
  public:
-  std::vector<ChannelSpec> CommandsRead() const override { return {{"rudder_deg", "deg", 0.0}}; }
-  std::vector<ChannelSpec> SignalsWritten() const override { return {{"rudder_rad", "rad", 0.0}}; }
-  void Connect(const ChannelMap& m) override {
-    cmd_ = m.Command("rudder_deg");
-    sig_ = m.Signal("rudder_rad");
-  }
   bool AssignsSignals() const override { return true; }  // the defect
   void Outputs(const ActuatorIO& io, VesselSignals& s) const override {
     s[sig_] += io.cmd[cmd_] * kRadPerDeg;  // right only on a signal reset to 0 before
   }
-
- private:
-  std::size_t cmd_ = 0, sig_ = 0;
 };
 
 class NanWhenTurning : public ForceModel {

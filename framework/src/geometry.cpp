@@ -240,8 +240,16 @@ const JointLimit* HullGeometry::Joint(const std::string& name) const {
 }
 
 const XmlElement* HullGeometry::Extension(const std::string& name) const {
+  if (extensions_asked) extensions_asked->insert(name);
   const auto i = extensions.find(name);
   return i == extensions.end() ? nullptr : &i->second;
+}
+
+std::vector<const XmlElement*> HullGeometry::UnaskedExtensions() const {
+  std::vector<const XmlElement*> out;
+  for (const auto& e : extensions)
+    if (!extensions_asked || !extensions_asked->count(e.first)) out.push_back(&e.second);
+  return out;
 }
 
 std::string XmlElement::ErrorAt(const std::string& attribute, const std::string& label) const {

@@ -113,6 +113,52 @@ TEST(Cli, CheckReportsEachFile) {
   EXPECT_TRUE(cwd.Entries().empty());
 }
 
+// A misspelt <helmsman:NAME> element in the URDF: the servo asks for <helmsman:rudder_servo>,
+// finds none and takes the thesis's defaults, and <helmsman:rudder_srvo> is read by nothing.
+// `check` passes (exit 0) but notes the element at its position, once for both vessels. The
+// same scenario on the Mariner's own URDF gives no note, and neither does a scenario without
+// the servo (an element unused by the scenario is not a misspelling).
+TEST(Cli, CheckNotesAMisspeltExtensionElement) {
+  TempDir dir;
+  std::string urdf = ReadFile(SourcePath("hulls/mariner/mariner.urdf"));
+  const std::size_t at = urdf.find("<helmsman:rudder_servo ");
+  ASSERT_NE(at, std::string::npos);
+  urdf.replace(at, 23, "<helmsman:rudder_srvo ");
+  WriteFile(dir / "m.urdf", urdf);
+  std::string hull = ReadFile(SourcePath("hulls/mariner/mariner.yaml"));
+  hull.replace(hull.find("geometry: mariner.urdf"), 22, "geometry: m.urdf");
+  WriteFile(dir / "m.yaml", hull);
+  auto scenario = [&](const std::string& name, const std::string& hull_file, const std::string& actuators) {
+    WriteFile(dir / name,
+              "scenario: typo\ntime: {integrator: rk4, dt_T: 0.04, t_end_T: 1.0}\nvessels:\n"
+              "  - name: A\n    hull: " +
+                  hull_file + "\n    actuators: [" + actuators +
+                  "]\n"
+                  "  - name: B\n    hull: " +
+                  hull_file + "\n    initial: {y_L: 3}\n    actuators: [" + actuators + "]\n");
+    return dir / name;
+  };
+  const std::string typo = scenario("typo.yaml", "m.yaml", "{type: rudder_servo}");
+  auto r = RunCommand(kCli + " check " + ShellQuote(typo), dir.str());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, typo + ": ok (typo, 2 vessels, 14 states)\n");
+  // Line 19, column 3 of the Mariner's URDF: the element's own position.
+  EXPECT_EQ(
+      r.err,
+      dir / "m.urdf" +
+          ":19:3: note: <helmsman:rudder_srvo> is read by no component of vessels "
+          "'A', 'B'; they ask for <helmsman:rudder_servo>, which the URDF does not have: a misspelt name?\n");
+  const std::string right =
+      scenario("right.yaml", "\"" + SourcePath("hulls/mariner/mariner.yaml") + "\"", "{type: rudder_servo}");
+  auto ok = RunCommand(kCli + " check " + ShellQuote(right), dir.str());
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(ok.err, "");
+  const std::string unused = scenario("unused.yaml", "m.yaml", "{type: rudder_step}");
+  auto quiet = RunCommand(kCli + " check " + ShellQuote(unused), dir.str());
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+}
+
 TEST(Cli, RunOnABadFileLeavesNoOutput) {
   TempDir cwd;
   const std::string f = DataPath("bad_misspelt_key.yaml");

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 
 #include "helmsman/config.hpp"
 #include "helmsman/geometry.hpp"
@@ -526,6 +527,24 @@ TEST(UrdfErrors, TheTemplateLoads) {
   EXPECT_NEAR(r.max_rate_deg_s, 2.0, 1e-9);
   EXPECT_EQ(r.error_limit_deg, 7.0);
   EXPECT_FALSE(helmsman::rudder::ReadRudderJoint(g, "other_joint").found);
+}
+
+// Extension() records each name asked for, in a set that the copies of a geometry share (the
+// hull's own and the one its components see): UnaskedExtensions() then gives the elements
+// nobody asked for (helmsman check's misspelling note).
+TEST(UrdfErrors, ExtensionsRecordWhatWasAskedFor) {
+  Urdf u("", "");
+  const auto g = helmsman::LoadHullGeometry(u.file);
+  ASSERT_EQ(g.UnaskedExtensions().size(), 1u);
+  EXPECT_EQ(g.UnaskedExtensions()[0]->name, "helmsman:rudder_servo");
+  const helmsman::HullGeometry copy = g;
+  EXPECT_EQ(copy.Extension("helmsman:rudder_srvo"), nullptr);  // asked, absent
+  EXPECT_EQ(g.UnaskedExtensions().size(), 1u);
+  EXPECT_NE(copy.Extension("helmsman:rudder_servo"), nullptr);
+  EXPECT_TRUE(g.UnaskedExtensions().empty());  // asked through the copy
+  EXPECT_EQ(*g.extensions_asked, (std::set<std::string>{"helmsman:rudder_servo", "helmsman:rudder_srvo"}));
+  // A geometry loaded anew starts with nothing asked.
+  EXPECT_EQ(helmsman::LoadHullGeometry(u.file).UnaskedExtensions().size(), 1u);
 }
 
 // The URDF rules for every revolute or prismatic joint, checked by the core with positions:

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+
 #include "helmsman/config.hpp"
 #include "helmsman/scenario.hpp"
 #include "optimize/optimize.hpp"
@@ -20,6 +22,40 @@ bool IsOptimisationFile(const std::string& f) {
   } catch (const std::exception&) {
     return false;  // Scenario::Load reports the file's problem
   }
+}
+
+// The likely misspellings among the vessels' URDF extension elements: an element that no
+// component asked for, in a URDF that lacks an element some component asked for (the hull
+// file's geometry records the names asked for while the scenario was built). An element that
+// is merely unused (a servo's element in a scenario without the servo) gives no note. One
+// note per element, naming every vessel of the scenario that has it so.
+std::vector<std::string> UnreadExtensionNotes(const Scenario& s) {
+  struct Note {
+    std::string where, name, missing, vessels;
+  };
+  std::vector<Note> found;
+  for (const auto& v : s.vessels()) {
+    const HullGeometry& g = v.hull->geometry();
+    if (!g.extensions_asked) continue;
+    std::string missing;
+    for (const auto& n : *g.extensions_asked)
+      if (!g.extensions.count(n)) missing += (missing.empty() ? "<" : ", <") + n + ">";
+    if (missing.empty()) continue;
+    for (const XmlElement* e : g.UnaskedExtensions()) {
+      auto same = [&](const Note& n) {
+        return n.where == e->where && n.name == e->name && n.missing == missing;
+      };
+      auto it = std::find_if(found.begin(), found.end(), same);
+      if (it == found.end()) it = found.insert(found.end(), Note{e->where, e->name, missing, ""});
+      it->vessels += (it->vessels.empty() ? "'" : ", '") + v.name + "'";
+    }
+  }
+  std::vector<std::string> notes;
+  for (const Note& n : found)
+    notes.push_back(n.where + ": note: <" + n.name + "> is read by no component of " +
+                    (n.vessels.find("', '") == std::string::npos ? "vessel " : "vessels ") + n.vessels +
+                    "; they ask for " + n.missing + ", which the URDF does not have: a misspelt name?");
+  return notes;
 }
 
 }  // namespace
@@ -41,6 +77,7 @@ CheckResult Check(const CheckOptions& options, PluginHost& host) {
         c.scenario = s->name();
         c.vessels = s->vessels().size();
         c.states = s->state_size();
+        c.notes = UnreadExtensionNotes(*s);
       }
       c.ok = true;
     } catch (const Error& e) {

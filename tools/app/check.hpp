@@ -24,6 +24,9 @@ struct CheckedFile {
   // A scenario: its name, vessels and states.
   std::string scenario;
   std::size_t vessels = 0, states = 0;
+  // Notes that do not fail the check, each a complete line "file:line:col: note: ...": the
+  // <helmsman:NAME> elements of a vessel's URDF that no component of the scenario read.
+  std::vector<std::string> notes;
 };
 
 struct CheckResult {

@@ -18,6 +18,7 @@ int CliCheck(const std::vector<std::string>& args, const CliContext& ctx) {
     else
       std::cout << f.file << ": ok (" << f.scenario << ", " << f.vessels << " vessels, " << f.states
                 << " states)\n";
+    for (const auto& n : f.notes) std::cerr << n << "\n";
   }
   return r.failed ? 1 : 0;
 }

@@ -5,7 +5,10 @@
 // ship (a rudder's stops, a servo's error limit) is for the plugin that uses it.
 #pragma once
 #include <map>
+#include <memory>
+#include <set>
 #include <string>
+#include <vector>
 
 namespace helmsman {
 
@@ -58,12 +61,20 @@ struct HullGeometry {
   // Every <helmsman:NAME> element of <robot> other than <helmsman:particulars>, by its full
   // name ("helmsman:rudder_servo"), for the component that reads it.
   std::map<std::string, XmlElement> extensions;
+  // The names Extension() was asked for, by this geometry or any copy of it (the hull's own,
+  // the one its components see), so that `helmsman check` can name the elements that no
+  // component of a scenario read (a misspelt name, or a part the scenario does not have).
+  // Components ask while they are built, on the thread that loads the scenario.
+  std::shared_ptr<std::set<std::string>> extensions_asked = std::make_shared<std::set<std::string>>();
 
   // Distance between two named frames along the centreline, in ship lengths.
   double FrameSpacingL(const std::string& a, const std::string& b) const;
-  // The joint named `name`, or null; the extension element named `name`, or null.
+  // The joint named `name`, or null; the extension element named `name`, or null (its name
+  // is recorded in extensions_asked, found or not).
   const JointLimit* Joint(const std::string& name) const;
   const XmlElement* Extension(const std::string& name) const;
+  // The extension elements whose names nobody asked for, in name order.
+  std::vector<const XmlElement*> UnaskedExtensions() const;
 };
 
 // Reads and checks a URDF; errors are ConfigError "file:line:col: error: element.attribute:

@@ -148,6 +148,11 @@ TEST(Cli, CheckNotesAMisspeltExtensionElement) {
       dir / "m.urdf" +
           ":19:3: note: <helmsman:rudder_srvo> is read by no component of vessels "
           "'A', 'B'; they ask for <helmsman:rudder_servo>, which the URDF does not have: a misspelt name?\n");
+  // `run` prints the same note on stderr and runs (the servo with its defaults).
+  auto run = RunCommand(kCli + " run " + ShellQuote(typo) + " --out " + ShellQuote(dir / "out"), dir.str());
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(Contains(run.err, r.err)) << run.err;
+  EXPECT_FALSE(ReadFile(dir / "out/summary.json").empty());
   const std::string right =
       scenario("right.yaml", "\"" + SourcePath("hulls/mariner/mariner.yaml") + "\"", "{type: rudder_servo}");
   auto ok = RunCommand(kCli + " check " + ShellQuote(right), dir.str());

@@ -24,11 +24,9 @@ bool IsOptimisationFile(const std::string& f) {
   }
 }
 
-// The likely misspellings among the vessels' URDF extension elements: an element that no
-// component asked for, in a URDF that lacks an element some component asked for (the hull
-// file's geometry records the names asked for while the scenario was built). An element that
-// is merely unused (a servo's element in a scenario without the servo) gives no note. One
-// note per element, naming every vessel of the scenario that has it so.
+}  // namespace
+
+// One note per element, naming every vessel of the scenario that has it so.
 std::vector<std::string> UnreadExtensionNotes(const Scenario& s) {
   struct Note {
     std::string where, name, missing, vessels;
@@ -57,8 +55,6 @@ std::vector<std::string> UnreadExtensionNotes(const Scenario& s) {
                     "; they ask for " + n.missing + ", which the URDF does not have: a misspelt name?");
   return notes;
 }
-
-}  // namespace
 
 CheckResult Check(const CheckOptions& options, PluginHost& host) {
   CheckResult res;

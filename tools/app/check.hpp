@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "helmsman/plugin.hpp"
+#include "helmsman/scenario.hpp"
 
 namespace helmsman::app {
 
@@ -36,5 +37,12 @@ struct CheckResult {
 
 // Checks every file; a file's helmsman::Error is recorded in its CheckedFile, not thrown.
 CheckResult Check(const CheckOptions& options, PluginHost& host);
+
+// The likely misspellings among the vessels' URDF extension elements, one complete line
+// "file:line:col: note: ..." each: an element that no component asked for, in a URDF that
+// lacks an element some component asked for (which then took its defaults). An element that
+// is merely unused (a servo's element in a scenario without the servo) gives none. `check`
+// and `run` print them on stderr; neither fails for them.
+std::vector<std::string> UnreadExtensionNotes(const Scenario& s);
 
 }  // namespace helmsman::app

@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 
+#include "app/check.hpp"
 #include "helmsman/json.hpp"
 #include "helmsman/output.hpp"
 #include "helmsman/units.hpp"
@@ -139,6 +140,7 @@ RunResult Run(const RunOptions& o, PluginHost& host) {
   res.dt_T = scenario->integrator().dt_T;
   res.out_dir = o.out_dir.empty() ? "out/" + scenario->name() : o.out_dir;
   res.series_file = o.format == SeriesFormat::kHdf5 ? "timeseries.h5" : "timeseries.csv";
+  res.notes = UnreadExtensionNotes(*scenario);
   auto data = scenario->AllocateData();
   // Run into temporary files in DIR; nothing appears under the final names unless the run
   // completes, and a DIR created for a run that fails is removed again.

@@ -37,6 +37,9 @@ struct RunResult {
   std::string out_dir;      // the directory written
   std::string series_file;  // its file name there: timeseries.csv or timeseries.h5
   helmsman::RunResult run;  // steps, wall time, final state, events
+  // Likely misspelt URDF extension elements (UnreadExtensionNotes, app/check.hpp): lines for
+  // stderr; they do not stop the run.
+  std::vector<std::string> notes;
 };
 
 // Loads the scenario (with `overrides`), runs it and writes out_dir/series_file and

@@ -59,6 +59,7 @@ int CliRun(const std::vector<std::string>& args, const CliContext& ctx) {
     };
   const app::RunResult r = app::Run(o, CliHost(ctx));
   if (show) std::cerr << "\r" << std::string(60, ' ') << "\r";
+  for (const auto& n : r.notes) std::cerr << n << "\n";
   if (!ctx.quiet) {
     std::cout << r.scenario << ": " << r.run.steps << " steps of " << r.integrator << " (dt_T = " << r.dt_T
               << ") in " << std::setprecision(3) << r.run.wall_s << " s; wrote " << r.out_dir << "/"

@@ -198,9 +198,10 @@ class ScenarioData {
   void DerivativesFromOutputs(double T, const std::vector<double>& x, std::vector<double>& dxdT);
   // Simulate()'s integrator stages: Derivatives(T, x, dxdT), except that without continuous
   // guidance, force models or interactions, the commands (held + events at T) of the last
-  // StageDerivatives() call are used again when T is the same (bitwise). Call
-  // ForgetStageCommands() after changing `held` or `cmd`; Derivatives() and EvaluateOutputs()
-  // forget them too.
+  // StageDerivatives() call are used again while they hold: at the same T (bitwise), and,
+  // when every event declares Event::ConstantWhileActive, at any T between the same two event
+  // edges. Call ForgetStageCommands() after changing `held` or `cmd`; Derivatives() and
+  // EvaluateOutputs() forget them too.
   void StageDerivatives(double T, const std::vector<double>& x, std::vector<double>& dxdT);
   void ForgetStageCommands();
 
